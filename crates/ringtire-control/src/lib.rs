@@ -1,0 +1,2 @@
+//! ringtire-control: see ARCHITECTURE.md.
+#![warn(missing_docs)]

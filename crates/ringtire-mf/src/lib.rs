@@ -1,0 +1,2 @@
+//! ringtire-mf: see ARCHITECTURE.md.
+#![warn(missing_docs)]

@@ -1,0 +1,2 @@
+//! ringtire-sim: see ARCHITECTURE.md.
+#![warn(missing_docs)]

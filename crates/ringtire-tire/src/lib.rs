@@ -1,0 +1,8 @@
+//! Tire models behind one [`Tire`] trait: the rigid-ring tire of the seed paper (belt,
+//! contact mass, transient slip on the Magic Formula), the simpler MF models, the 3D
+//! tandem elliptical cam enveloping model, the fixed-axle test rig and modal analysis.
+#![warn(missing_docs)]
+
+pub mod tire;
+
+pub use tire::{ContactOutput, EffectivePlane, MassProperties, Tire, TireInput, TireOutput};

@@ -1,0 +1,2 @@
+//! ringtire-vehicle: see ARCHITECTURE.md.
+#![warn(missing_docs)]

@@ -1,0 +1,30 @@
+//! `ringtire bench`: the canonical speed figures on one core (`design.md` §1, §6).
+//!
+//! Each figure is measured by a function of the library that owns the model; a figure
+//! whose model does not exist yet is left out.
+
+use crate::CliResult;
+
+/// One measured figure: its key in the JSON contract and its value.
+type Figure = (&'static str, f64);
+
+/// Every canonical figure, in the contract's order.
+fn measure() -> Vec<Figure> {
+    Vec::new()
+}
+
+pub fn run(json: bool) -> CliResult {
+    let figures = measure();
+    if json {
+        let map: serde_json::Map<String, serde_json::Value> = figures
+            .iter()
+            .map(|(k, v)| (k.to_string(), serde_json::json!(v)))
+            .collect();
+        println!("{}", serde_json::Value::Object(map));
+    } else {
+        for (k, v) in &figures {
+            println!("{k:<24} {v:>14.1}");
+        }
+    }
+    Ok(())
+}
