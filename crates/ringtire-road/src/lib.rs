@@ -1,6 +1,22 @@
 //! Roads: the [`Road`] trait and the surfaces users drive on (flat; cleats, steps and
 //! potholes at any angle; 2D track profiles; ISO 8608 random roads; ASAM OpenCRG).
+//!
+//! Roads are described in TOML ([`RoadConfig`], `kind = "..."`) and built into an
+//! [`AnyRoad`], which implements [`Road`] by dispatching on its variant. Each concrete
+//! road type also implements [`Road`] directly for generic hot paths.
 #![warn(missing_docs)]
+
+pub mod config;
+pub mod error;
+pub mod flat;
+pub mod layers;
+pub mod obstacle;
+
+pub use config::{ObstacleConfig, RoadConfig};
+pub use error::RoadError;
+pub use flat::Flat;
+pub use layers::Layers;
+pub use obstacle::Obstacle;
 
 /// A road surface: height and friction at a world point (x, y) in the earth frame
 /// (ISO 8855: x forward, y left, z up) [m].
@@ -21,6 +37,45 @@ pub trait Road: Send + Sync {
     fn heights(&self, xy: &[(f64, f64)], z: &mut [f64]) {
         for (zi, &(x, y)) in z.iter_mut().zip(xy) {
             *zi = self.height(x, y);
+        }
+    }
+}
+
+/// Any road built from a [`RoadConfig`] (the configuration boundary).
+#[derive(Debug, Clone)]
+pub enum AnyRoad {
+    /// A flat road.
+    Flat(Flat),
+    /// A cleat, pothole or step.
+    Obstacle(Obstacle),
+    /// A sum of roads.
+    Layers(Layers),
+}
+
+impl Road for AnyRoad {
+    #[inline]
+    fn height(&self, x: f64, y: f64) -> f64 {
+        match self {
+            AnyRoad::Flat(r) => r.height(x, y),
+            AnyRoad::Obstacle(r) => r.height(x, y),
+            AnyRoad::Layers(r) => r.height(x, y),
+        }
+    }
+
+    #[inline]
+    fn friction(&self, x: f64, y: f64) -> f64 {
+        match self {
+            AnyRoad::Flat(r) => r.friction(x, y),
+            AnyRoad::Obstacle(r) => r.friction(x, y),
+            AnyRoad::Layers(r) => r.friction(x, y),
+        }
+    }
+
+    fn heights(&self, xy: &[(f64, f64)], z: &mut [f64]) {
+        match self {
+            AnyRoad::Flat(r) => r.heights(xy, z),
+            AnyRoad::Obstacle(r) => r.heights(xy, z),
+            AnyRoad::Layers(r) => r.heights(xy, z),
         }
     }
 }
