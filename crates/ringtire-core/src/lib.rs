@@ -10,7 +10,7 @@ pub mod channel;
 pub mod ode;
 
 pub use channel::Channel;
-pub use ode::{OdeState, Rk4, System};
+pub use ode::{AdaptiveError, DormandPrince45, OdeState, Rk4, System};
 
 /// 3-vector of `f64` (positions, velocities, forces).
 pub type Vec3 = nalgebra::Vector3<f64>;
