@@ -4,12 +4,13 @@
 //! Every key carries its unit; unknown keys are errors. Paths are relative to the
 //! directory of the file that names them.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
 use crate::error::{finite, positive};
 use crate::obstacle::{Edge, Lateral, Obstacle, Section};
+use crate::profile::TrackProfile;
 use crate::{AnyRoad, Flat, Layers, RoadError};
 
 /// A road, as described in TOML. The `kind` key selects the variant.
@@ -31,6 +32,19 @@ pub enum RoadConfig {
     Pothole(ObstacleConfig),
     /// A step up or down on a level road at z = 0.
     Step(ObstacleConfig),
+    /// Left and right wheel-track profiles from a CSV file `x_m,z_left_m,z_right_m`.
+    Profile {
+        /// The CSV file (relative to the file naming it).
+        file: PathBuf,
+        /// Distance between the left and right track centres [m].
+        track_width_m: f64,
+        /// Shift of the file's x: road x = file x + `x_offset_m` [m].
+        #[serde(default)]
+        x_offset_m: f64,
+        /// Friction scale [-].
+        #[serde(default = "one")]
+        friction: f64,
+    },
     /// Several roads whose heights add (friction multiplies), e.g. a base road and cleats.
     Layers {
         /// The layers, each a road table with its own `kind`.
@@ -153,6 +167,19 @@ impl RoadConfig {
             RoadConfig::Cleat(c) => AnyRoad::Obstacle(c.build(ObstacleKind::Cleat)?),
             RoadConfig::Pothole(c) => AnyRoad::Obstacle(c.build(ObstacleKind::Pothole)?),
             RoadConfig::Step(c) => AnyRoad::Obstacle(c.build(ObstacleKind::Step)?),
+            RoadConfig::Profile {
+                file,
+                track_width_m,
+                x_offset_m,
+                friction,
+            } => AnyRoad::Profile(
+                TrackProfile::from_csv(
+                    &resolve(base_dir, file),
+                    finite("x_offset_m", *x_offset_m)?,
+                    positive("track_width_m", *track_width_m)?,
+                )?
+                .with_friction(friction_value(*friction)?),
+            ),
             RoadConfig::Layers { layers } => {
                 if layers.is_empty() {
                     return Err(RoadError::invalid("layers", "needs at least one road"));
@@ -168,6 +195,15 @@ impl RoadConfig {
                 AnyRoad::Layers(Layers { layers: built })
             }
         })
+    }
+}
+
+/// Resolves a path written in a file in `base_dir`.
+pub(crate) fn resolve(base_dir: &Path, file: &Path) -> PathBuf {
+    if file.is_absolute() {
+        file.to_path_buf()
+    } else {
+        base_dir.join(file)
     }
 }
 

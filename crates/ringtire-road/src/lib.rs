@@ -11,12 +11,14 @@ pub mod error;
 pub mod flat;
 pub mod layers;
 pub mod obstacle;
+pub mod profile;
 
 pub use config::{ObstacleConfig, RoadConfig};
 pub use error::RoadError;
 pub use flat::Flat;
 pub use layers::Layers;
 pub use obstacle::Obstacle;
+pub use profile::TrackProfile;
 
 /// A road surface: height and friction at a world point (x, y) in the earth frame
 /// (ISO 8855: x forward, y left, z up) [m].
@@ -48,6 +50,8 @@ pub enum AnyRoad {
     Flat(Flat),
     /// A cleat, pothole or step.
     Obstacle(Obstacle),
+    /// Two wheel-track profiles.
+    Profile(TrackProfile),
     /// A sum of roads.
     Layers(Layers),
 }
@@ -58,6 +62,7 @@ impl Road for AnyRoad {
         match self {
             AnyRoad::Flat(r) => r.height(x, y),
             AnyRoad::Obstacle(r) => r.height(x, y),
+            AnyRoad::Profile(r) => r.height(x, y),
             AnyRoad::Layers(r) => r.height(x, y),
         }
     }
@@ -67,6 +72,7 @@ impl Road for AnyRoad {
         match self {
             AnyRoad::Flat(r) => r.friction(x, y),
             AnyRoad::Obstacle(r) => r.friction(x, y),
+            AnyRoad::Profile(r) => r.friction(x, y),
             AnyRoad::Layers(r) => r.friction(x, y),
         }
     }
@@ -75,6 +81,7 @@ impl Road for AnyRoad {
         match self {
             AnyRoad::Flat(r) => r.heights(xy, z),
             AnyRoad::Obstacle(r) => r.heights(xy, z),
+            AnyRoad::Profile(r) => r.heights(xy, z),
             AnyRoad::Layers(r) => r.heights(xy, z),
         }
     }
