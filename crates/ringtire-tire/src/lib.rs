@@ -3,6 +3,7 @@
 //! tandem elliptical cam enveloping model, the fixed-axle test rig and modal analysis.
 #![warn(missing_docs)]
 
+pub mod envelope;
 pub mod tire;
 
 pub use tire::{ContactOutput, EffectivePlane, MassProperties, Tire, TireInput, TireOutput};

@@ -1,0 +1,473 @@
+//! The 3D tandem elliptical cam enveloping model (seed "Enveloping Model", Eq. 1–2,
+//! Fig. 1; Schmeitz 2004): it turns an arbitrary road under the tire into the
+//! effective road plane the rigid ring rolls on (effective height w, forward slope βy,
+//! road camber βx, and the rate dβy/dt that shifts the effective rolling radius).
+//!
+//! Geometry (all in the horizontal heading frame of the wheel: x along the wheel's
+//! heading projected on the ground, y to its left, origin below the wheel centre):
+//! - `n_width` cam rows at lateral positions y_j spread evenly over [−b, b] (seed: the
+//!   lateral distance between the cams is the contact width 2b);
+//! - in each row `n_length` cams spread evenly over [−l_s/2, l_s/2], l_s = p_ls·2a(Fz);
+//!   the first and last are the rear and front cams of that row's tandem;
+//! - each cam is a super-ellipse (x/a_e)^c_e + (z/b_e)^c_e = 1 resting on the road:
+//!   its height is the maximum over the road within its reach of
+//!   `h(x) − z_low(x − X)` (seed Eq. 2, a maximal relation).
+//!
+//! Outputs (seed Eq. 1, generalised from 2 × 2 cams to the grid; it reduces to Eq. 1
+//! for `n_width = n_length = 2`):
+//! - w = mean over rows of (z_front + z_rear)/2,
+//! - tan βy = mean over rows of (z_front − z_rear)/l_s (positive when the effective
+//!   road rises forward),
+//! - tan βx = least-squares slope dz/dy of the row means (over all cams of a row)
+//!   versus y_j (positive when the left side is higher),
+//! - curvature = 2·c2 of a least-squares parabola through the length profile
+//!   (diagnostic; MF-Swift's "effective road curvature").
+//!
+//! Speed. Road heights are sampled once, every `road_increment` along each row, as the
+//! wheel advances, and kept in ring buffers indexed by travelled distance; they are
+//! linearly interpolated to a fine grid (`FINE_PER_SAMPLE` points per sample) on which
+//! the cam heights ("nodes") are computed once each with an exact, pruned search. An
+//! update then only interpolates the nodes at the cam positions. Nothing allocates.
+
+#![allow(non_snake_case)] // frame-subscript names (p_EC_E), as in tire.rs
+
+mod cam;
+mod params;
+mod window;
+
+pub use cam::{contour_height, contour_reach};
+pub use params::{EnvelopeError, EnvelopeParams, MAX_CAMS};
+
+use crate::EffectivePlane;
+use nalgebra::Unit;
+use ringtire_core::{Rot3, Vec3};
+use ringtire_road::Road;
+use window::Window;
+
+/// Fine interpolation points per road sample: the cam-height nodes are spaced
+/// `road_increment / FINE_PER_SAMPLE` apart.
+pub const FINE_PER_SAMPLE: usize = 4;
+
+/// Largest relative change of the contact half-width b before the cam rows are moved
+/// (and the cache rebuilt).
+const WIDTH_TOLERANCE: f64 = 0.2;
+
+/// Largest heading change in one update [rad] before the cache is rebuilt.
+const HEADING_JUMP: f64 = 0.05;
+
+/// Where the wheel is: the wheel-centre position and velocity in the earth frame E and
+/// the orientation of its carrier C (steer and camber, no spin).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelPose {
+    /// Wheel-centre position in E [m].
+    pub p_EC_E: Vec3,
+    /// Wheel-centre velocity in E [m/s].
+    pub v_EC_E: Vec3,
+    /// Orientation of the carrier C in E.
+    pub r_EC: Rot3,
+}
+
+/// The enveloping model's outputs at one update, for the tire and for diagnostics.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Envelope {
+    /// Effective height w of the road below the wheel centre, earth z [m] (seed Eq. 1).
+    pub height: f64,
+    /// Effective forward slope βy [rad], positive when the road rises along the
+    /// heading (seed Eq. 1).
+    pub beta_y: f64,
+    /// Effective road camber βx [rad], positive when the left side (+y of the
+    /// heading frame) is higher (seed Eq. 1).
+    pub beta_x: f64,
+    /// Rate of change of βy [rad/s] along the wheel's travel.
+    pub d_beta_y_dt: f64,
+    /// Effective road curvature d²z/dx² along the heading [1/m] (positive concave up).
+    pub curvature: f64,
+    /// Front–rear cam spacing l_s used [m].
+    pub spacing: f64,
+    /// Distance travelled along the path, the cache coordinate [m].
+    pub travel: f64,
+}
+
+/// The enveloping model with its road-sample cache: call [`Enveloper::update`] once per
+/// integrator step (outside the ODE) with the current wheel pose and contact size.
+#[derive(Debug, Clone)]
+pub struct Enveloper {
+    params: EnvelopeParams,
+    /// Fine grid spacing = node spacing [m].
+    fine_step: f64,
+    /// Cam reach in fine steps.
+    reach_steps: usize,
+    /// Contour heights at 0, 1, …, reach_steps fine steps [m].
+    contour: Vec<f64>,
+    /// Largest front–rear spacing the buffers hold [m].
+    max_spacing: f64,
+    /// Half-width at which the rows are placed [m].
+    half_width: f64,
+    /// Lateral row positions y_j [m].
+    rows_y: Vec<f64>,
+    samples: Window,
+    fine: Window,
+    nodes: Window,
+    /// Scratch for batch road sampling.
+    xy: Vec<(f64, f64)>,
+    z: Vec<f64>,
+    /// Per-row bound used by the pruned search.
+    row_max: Vec<f64>,
+    /// Cam heights of the last update, row-major (n_width × n_length) [m].
+    cams: Vec<f64>,
+    /// Path state.
+    travel: f64,
+    ground: Option<(f64, f64)>,
+    heading: (f64, f64),
+    last: Envelope,
+    plane: EffectivePlane,
+}
+
+impl Enveloper {
+    /// An enveloper with cam rows spread over the half-width `half_width` [m] (the
+    /// contact half-width b at the expected load).
+    pub fn new(params: EnvelopeParams, half_width: f64) -> Result<Self, EnvelopeError> {
+        params.validate()?;
+        if !(half_width.is_finite() && half_width > 0.0) {
+            return Err(EnvelopeError::NotPositive {
+                key: "contact half-width b",
+                value: half_width,
+            });
+        }
+        let fine_step = params.road_increment / FINE_PER_SAMPLE as f64;
+        let reach = contour_reach(params.max_step, params.a_e, params.b_e, params.c_e);
+        let reach_steps = (reach / fine_step).floor() as usize;
+        let contour = (0..=reach_steps)
+            .map(|d| contour_height(d as f64 * fine_step, params.a_e, params.b_e, params.c_e))
+            .collect();
+        // a(Fz) never exceeds the cam half-length a_e (≈ R0 or more): it bounds l_s.
+        let max_spacing = params.p_ls * 2.0 * params.a_e;
+        let node_span = (max_spacing / fine_step).ceil() as usize + 3;
+        let fine_span = node_span + 2 * reach_steps + 2;
+        let sample_span = fine_span / FINE_PER_SAMPLE + 4;
+        let nw = params.n_width;
+        let samples = Window::new(sample_span, nw);
+        let batch = samples.capacity() * nw;
+        let mut env = Self {
+            params,
+            fine_step,
+            reach_steps,
+            contour,
+            max_spacing,
+            half_width,
+            rows_y: vec![0.0; nw],
+            samples,
+            fine: Window::new(fine_span, nw),
+            nodes: Window::new(node_span, nw),
+            xy: vec![(0.0, 0.0); batch],
+            z: vec![0.0; batch],
+            row_max: vec![0.0; nw],
+            cams: vec![0.0; nw * params.n_length],
+            travel: 0.0,
+            ground: None,
+            heading: (1.0, 0.0),
+            last: Envelope::default(),
+            plane: EffectivePlane::level(0.0),
+        };
+        env.place_rows(half_width);
+        Ok(env)
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &EnvelopeParams {
+        &self.params
+    }
+
+    /// Lateral positions of the cam rows in the heading frame [m].
+    pub fn rows_y(&self) -> &[f64] {
+        &self.rows_y
+    }
+
+    /// Cam heights of the last update in the earth frame [m], row-major: row j (lateral
+    /// position `rows_y()[j]`), cam k from rear (k = 0) to front.
+    pub fn cam_heights(&self) -> &[f64] {
+        &self.cams
+    }
+
+    /// The outputs of the last update.
+    pub fn envelope(&self) -> &Envelope {
+        &self.last
+    }
+
+    /// The effective plane of the last update.
+    pub fn plane(&self) -> &EffectivePlane {
+        &self.plane
+    }
+
+    /// Forget the cache (the next update resamples the road around the wheel).
+    pub fn reset(&mut self) {
+        self.ground = None;
+    }
+
+    fn place_rows(&mut self, half_width: f64) {
+        self.half_width = half_width;
+        let nw = self.params.n_width;
+        for (j, y) in self.rows_y.iter_mut().enumerate() {
+            *y = if nw == 1 {
+                0.0
+            } else {
+                -half_width + 2.0 * half_width * j as f64 / (nw - 1) as f64
+            };
+        }
+        self.ground = None;
+    }
+
+    /// Advance to the wheel's current `pose` with contact half-length `a` and
+    /// half-width `b` [m] (from the tire at the current load), and return the effective
+    /// plane under the wheel. A non-finite pose leaves the last plane unchanged.
+    pub fn update<R: Road + ?Sized>(
+        &mut self,
+        road: &R,
+        pose: &WheelPose,
+        a: f64,
+        b: f64,
+    ) -> EffectivePlane {
+        let p = pose.p_EC_E;
+        if !(p.iter().all(|v| v.is_finite()) && pose.v_EC_E.iter().all(|v| v.is_finite())) {
+            return self.plane;
+        }
+        if b.is_finite() && b > 0.0 && (b / self.half_width - 1.0).abs() > WIDTH_TOLERANCE {
+            self.place_rows(b);
+        }
+        let heading = self.heading_of(&pose.r_EC);
+        self.advance((p.x, p.y), heading);
+
+        let a = if a.is_finite() && a > 0.0 {
+            a
+        } else {
+            self.last.spacing / (2.0 * self.params.p_ls)
+        };
+        let spacing = (self.params.p_ls * 2.0 * a).clamp(self.fine_step, self.max_spacing); // seed: l_s = p_ls·2a
+        self.refresh(road, spacing);
+        let (d_fz_ds_front, d_fz_ds_rear) = self.sample_cams(spacing);
+        let env = self.effective(spacing, d_fz_ds_front, d_fz_ds_rear, pose);
+        self.last = env;
+
+        let (hx, hy) = self.heading;
+        let n = Vec3::new(
+            -hx * env.beta_y.tan() + hy * env.beta_x.tan(),
+            -hy * env.beta_y.tan() - hx * env.beta_x.tan(),
+            1.0,
+        );
+        self.plane = EffectivePlane {
+            p_ER_E: Vec3::new(p.x, p.y, env.height),
+            n_R_E: Unit::new_normalize(n),
+            d_beta_y_dt: env.d_beta_y_dt,
+            friction: road.friction(p.x, p.y),
+        };
+        self.plane
+    }
+
+    /// Unit heading of the carrier's x axis on the ground; the previous heading when
+    /// the axis is (nearly) vertical.
+    fn heading_of(&self, r_EC: &Rot3) -> (f64, f64) {
+        let x = r_EC * Vec3::x();
+        let norm = x.x.hypot(x.y);
+        if norm > 1e-6 && norm.is_finite() {
+            (x.x / norm, x.y / norm)
+        } else {
+            self.heading
+        }
+    }
+
+    /// Move the path coordinate with the wheel; rebuild on a jump.
+    fn advance(&mut self, ground: (f64, f64), heading: (f64, f64)) {
+        let reach = self.reach_steps as f64 * self.fine_step;
+        let turn = (self.heading.0 * heading.1 - self.heading.1 * heading.0)
+            .atan2(self.heading.0 * heading.0 + self.heading.1 * heading.1);
+        match self.ground {
+            Some(g)
+                if (ground.0 - g.0).hypot(ground.1 - g.1) <= reach
+                    && turn.abs() <= HEADING_JUMP =>
+            {
+                let mid = (self.heading.0 + heading.0, self.heading.1 + heading.1);
+                let m = mid.0.hypot(mid.1);
+                self.travel += ((ground.0 - g.0) * mid.0 + (ground.1 - g.1) * mid.1) / m;
+            }
+            _ => {
+                // start (or restart) with the grid aligned to the world along the heading
+                self.travel = ground.0 * heading.0 + ground.1 * heading.1;
+                self.samples.clear();
+                self.fine.clear();
+                self.nodes.clear();
+            }
+        }
+        self.ground = Some(ground);
+        self.heading = heading;
+    }
+
+    /// Bring the sample, fine and node windows up to the cams' current span.
+    fn refresh<R: Road + ?Sized>(&mut self, road: &R, spacing: f64) {
+        let m = FINE_PER_SAMPLE as i64;
+        let w = self.reach_steps as i64;
+        let h = self.fine_step;
+        let n_lo = ((self.travel - 0.5 * spacing) / h).floor() as i64;
+        let n_hi = ((self.travel + 0.5 * spacing) / h).floor() as i64 + 2;
+        let f_lo = n_lo - w;
+        let f_hi = n_hi + w;
+        let s_lo = f_lo.div_euclid(m);
+        let s_hi = (f_hi - 1).div_euclid(m) + 2;
+
+        for range in self.samples.cover(s_lo..s_hi) {
+            self.sample_road(road, range);
+        }
+        for range in self.fine.cover(f_lo..f_hi) {
+            for f in range {
+                let i = f.div_euclid(m);
+                let t = f.rem_euclid(m) as f64 / m as f64;
+                let (z0, z1) = (self.samples.slot(i), self.samples.slot(i + 1));
+                let nw = z0.len();
+                let mut out = [0.0; MAX_CAMS];
+                for j in 0..nw {
+                    out[j] = z0[j] + t * (z1[j] - z0[j]);
+                }
+                self.fine.slot_mut(f).copy_from_slice(&out[..nw]);
+            }
+        }
+        for range in self.nodes.cover(n_lo..n_hi) {
+            for n in range {
+                self.compute_node(n);
+            }
+        }
+    }
+
+    /// Sample the road along every row at the sample indices `range`.
+    fn sample_road<R: Road + ?Sized>(&mut self, road: &R, range: std::ops::Range<i64>) {
+        let nw = self.params.n_width;
+        let (hx, hy) = self.heading;
+        let (gx, gy) = self.ground.unwrap_or((0.0, 0.0));
+        let mut start = range.start;
+        while start < range.end {
+            let end = range.end.min(start + (self.xy.len() / nw) as i64);
+            let count = (end - start) as usize * nw;
+            for (q, i) in (start..end).enumerate() {
+                let ds = i as f64 * self.params.road_increment - self.travel;
+                for (j, &y) in self.rows_y.iter().enumerate() {
+                    // heading frame (ds, y) to earth
+                    self.xy[q * nw + j] = (gx + hx * ds - hy * y, gy + hy * ds + hx * y);
+                }
+            }
+            road.heights(&self.xy[..count], &mut self.z[..count]);
+            for (q, i) in (start..end).enumerate() {
+                let zq = &self.z[q * nw..(q + 1) * nw];
+                let slot = self.samples.slot_mut(i);
+                for (s, &z) in slot.iter_mut().zip(zq) {
+                    // a road that returns NaN is treated as level ground there
+                    *s = if z.is_finite() { z } else { 0.0 };
+                }
+            }
+            start = end;
+        }
+    }
+
+    /// Cam height at node `n` for every row: the exact maximum of
+    /// `h(x) − z_low(x − X)` over the fine grid within the reach (seed Eq. 2), pruned
+    /// by the largest road sample in the window.
+    fn compute_node(&mut self, n: i64) {
+        let m = FINE_PER_SAMPLE as i64;
+        let w = self.reach_steps as i64;
+        let nw = self.params.n_width;
+        self.row_max.iter_mut().for_each(|v| *v = f64::NEG_INFINITY);
+        for i in (n - w).div_euclid(m)..=(n + w).div_euclid(m) + 1 {
+            for (r, &z) in self.row_max.iter_mut().zip(self.samples.slot(i)) {
+                *r = r.max(z);
+            }
+        }
+        let mut out = [0.0; MAX_CAMS];
+        for j in 0..nw {
+            let mut best = self.fine.get(n, j);
+            let slack = self.row_max[j];
+            for d in 1..=w {
+                let zl = self.contour[d as usize];
+                if zl >= slack - best {
+                    break;
+                }
+                let cand = self.fine.get(n - d, j).max(self.fine.get(n + d, j)) - zl;
+                best = best.max(cand);
+            }
+            out[j] = best;
+        }
+        self.nodes.slot_mut(n).copy_from_slice(&out[..nw]);
+    }
+
+    /// Interpolate the nodes at every cam; returns the row-mean slopes dz/ds of the
+    /// front and rear cams.
+    fn sample_cams(&mut self, spacing: f64) -> (f64, f64) {
+        let nl = self.params.n_length;
+        let nw = self.params.n_width;
+        let h = self.fine_step;
+        let (mut front, mut rear) = (0.0, 0.0);
+        for k in 0..nl {
+            let x = self.travel - 0.5 * spacing + spacing * k as f64 / (nl - 1) as f64;
+            let u = x / h;
+            let n = u.floor();
+            let t = u - n;
+            let n = n as i64;
+            let (z0, z1) = (self.nodes.slot(n), self.nodes.slot(n + 1));
+            let mut slope = 0.0;
+            for j in 0..nw {
+                self.cams[j * nl + k] = z0[j] + t * (z1[j] - z0[j]);
+                slope += z1[j] - z0[j];
+            }
+            if k == 0 {
+                rear = slope / (nw as f64 * h);
+            }
+            if k == nl - 1 {
+                front = slope / (nw as f64 * h);
+            }
+        }
+        (front, rear)
+    }
+
+    /// seed Eq. (1), generalised to the cam grid.
+    fn effective(&self, spacing: f64, d_front: f64, d_rear: f64, pose: &WheelPose) -> Envelope {
+        let nl = self.params.n_length;
+        let nw = self.params.n_width;
+        let (mut zf, mut zr) = (0.0, 0.0);
+        let (mut syy, mut sym) = (0.0, 0.0);
+        for (j, row) in self.cams.chunks_exact(nl).enumerate() {
+            zr += row[0];
+            zf += row[nl - 1];
+            let y = self.rows_y[j];
+            syy += y * y;
+            sym += y * row.iter().sum::<f64>() / nl as f64;
+        }
+        zf /= nw as f64;
+        zr /= nw as f64;
+        let height = 0.5 * (zf + zr); // seed Eq. (1): w
+        let tan_y = (zf - zr) / spacing; // seed Eq. (1): tan βy
+        let tan_x = if syy > 0.0 { sym / syy } else { 0.0 }; // seed Eq. (1): tan βx (least squares)
+        // rate along the path: d(tan βy)/ds · ds/dt, ds/dt the speed along the heading
+        let speed = pose.v_EC_E.x * self.heading.0 + pose.v_EC_E.y * self.heading.1;
+        let d_tan_y_dt = (d_front - d_rear) / spacing * speed;
+        let curvature = if nl >= 3 {
+            // least-squares parabola through the row-mean length profile: 2·c2
+            let xs = |k: usize| spacing * (k as f64 / (nl - 1) as f64 - 0.5);
+            let mean_x2 = (0..nl).map(|k| xs(k).powi(2)).sum::<f64>() / nl as f64;
+            let (mut num, mut den) = (0.0, 0.0);
+            for k in 0..nl {
+                let e = xs(k).powi(2) - mean_x2;
+                let p = (0..nw).map(|j| self.cams[j * nl + k]).sum::<f64>() / nw as f64;
+                num += e * p;
+                den += e * e;
+            }
+            2.0 * num / den
+        } else {
+            0.0
+        };
+        Envelope {
+            height,
+            beta_y: tan_y.atan(),
+            beta_x: tan_x.atan(),
+            d_beta_y_dt: d_tan_y_dt / (1.0 + tan_y * tan_y),
+            curvature,
+            spacing,
+            travel: self.travel,
+        }
+    }
+}

@@ -1,0 +1,119 @@
+//! A sliding window of integer-indexed slots in a ring buffer, `width` values per slot.
+//!
+//! The enveloper keeps its road samples, their fine interpolation and the cam-height
+//! nodes in three of these, indexed by position along the wheel's path. As the wheel
+//! advances only the slots entering the window are computed; nothing is allocated.
+
+use std::ops::Range;
+
+/// Ring buffer over the index range `[lo, hi)`.
+#[derive(Debug, Clone)]
+pub(crate) struct Window {
+    lo: i64,
+    hi: i64,
+    mask: usize,
+    width: usize,
+    data: Vec<f64>,
+}
+
+impl Window {
+    /// A window holding at least `capacity` consecutive indices of `width` values each.
+    pub(crate) fn new(capacity: usize, width: usize) -> Self {
+        let cap = capacity.next_power_of_two();
+        Self {
+            lo: 0,
+            hi: 0,
+            mask: cap - 1,
+            width,
+            data: vec![0.0; cap * width],
+        }
+    }
+
+    /// Number of indices the window can hold.
+    pub(crate) fn capacity(&self) -> usize {
+        self.mask + 1
+    }
+
+    /// Forget every slot.
+    pub(crate) fn clear(&mut self) {
+        self.lo = 0;
+        self.hi = 0;
+    }
+
+    #[inline]
+    fn offset(&self, index: i64) -> usize {
+        // two's-complement wrap of negative indices is intended: the mask keeps the slot
+        (index as usize & self.mask) * self.width
+    }
+
+    /// The values at `index` (which must lie in the window).
+    #[inline]
+    pub(crate) fn slot(&self, index: i64) -> &[f64] {
+        debug_assert!((self.lo..self.hi).contains(&index));
+        let o = self.offset(index);
+        &self.data[o..o + self.width]
+    }
+
+    /// The values at `index`, to fill it.
+    #[inline]
+    pub(crate) fn slot_mut(&mut self, index: i64) -> &mut [f64] {
+        let o = self.offset(index);
+        let w = self.width;
+        &mut self.data[o..o + w]
+    }
+
+    /// Value `j` at `index`.
+    #[inline]
+    pub(crate) fn get(&self, index: i64, j: usize) -> f64 {
+        debug_assert!((self.lo..self.hi).contains(&index));
+        self.data[self.offset(index) + j]
+    }
+
+    /// Make the window cover `need` (at most `capacity()` long), dropping slots on the
+    /// far side. Returns the (up to two) index ranges that entered and must be filled.
+    pub(crate) fn cover(&mut self, need: Range<i64>) -> [Range<i64>; 2] {
+        let cap = self.capacity() as i64;
+        debug_assert!(need.end - need.start <= cap);
+        if self.lo >= self.hi || need.end <= self.lo || need.start >= self.hi {
+            self.lo = need.start;
+            self.hi = need.end;
+            return [need, 0..0];
+        }
+        let mut fill = [0..0, 0..0];
+        if need.start < self.lo {
+            fill[0] = need.start..self.lo;
+            self.lo = need.start;
+            self.hi = self.hi.min(self.lo + cap);
+        }
+        if need.end > self.hi {
+            fill[1] = self.hi..need.end;
+            self.hi = need.end;
+            self.lo = self.lo.max(self.hi - cap);
+        }
+        fill
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sliding_keeps_old_slots_and_reports_new_ones() {
+        let mut w = Window::new(8, 1);
+        assert_eq!(w.cover(-3..2), [-3..2, 0..0]);
+        for i in -3..2 {
+            w.slot_mut(i)[0] = i as f64;
+        }
+        assert_eq!(w.cover(0..6), [0..0, 2..6]);
+        for i in 2..6 {
+            w.slot_mut(i)[0] = i as f64;
+        }
+        for i in -2..6 {
+            assert_eq!(w.get(i, 0), i as f64);
+        }
+        // moving back re-enters slots that were overwritten
+        assert_eq!(w.cover(-4..1), [-4..-2, 0..0]);
+        assert_eq!(w.cover(20..22), [20..22, 0..0]);
+    }
+}

@@ -1,0 +1,375 @@
+//! The tandem elliptical cam enveloping model against analytic results (super-ellipse
+//! geometry, seed Eq. 1–2) and against itself without its cache.
+
+use ringtire_core::{Rot3, Vec3};
+use ringtire_road::Road;
+use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
+use ringtire_tire::envelope::{
+    EnvelopeError, EnvelopeParams, Enveloper, WheelPose, contour_height, contour_reach,
+};
+
+/// TNO 205/60R15 at Fz = 4000 N: a = 0.0659 m, b = 0.0705 m (literature.md §2, §5.1).
+const A: f64 = 0.0659;
+const B: f64 = 0.0705;
+
+struct Plane {
+    z0: f64,
+    sx: f64,
+    sy: f64,
+}
+impl Road for Plane {
+    fn height(&self, x: f64, y: f64) -> f64 {
+        self.z0 + self.sx * x + self.sy * y
+    }
+}
+
+fn pose(x: f64, y: f64, yaw: f64, speed: f64) -> WheelPose {
+    WheelPose {
+        p_EC_E: Vec3::new(x, y, 0.3),
+        v_EC_E: Vec3::new(speed * yaw.cos(), speed * yaw.sin(), 0.0),
+        r_EC: Rot3::from_euler_angles(0.0, 0.0, yaw),
+    }
+}
+
+fn cleat(height: f64, length: f64, x0: f64, angle_deg: f64) -> Obstacle {
+    Obstacle::new(
+        Section::Bump { length },
+        height,
+        Edge::Sharp,
+        x0,
+        0.0,
+        angle_deg.to_radians(),
+        Lateral::All,
+    )
+}
+
+fn step(height: f64, x0: f64) -> Obstacle {
+    Obstacle::new(
+        Section::Step,
+        height,
+        Edge::Sharp,
+        x0,
+        0.0,
+        0.0,
+        Lateral::All,
+    )
+}
+
+/// Roll straight along +x from `x0` to `x1` in steps of `dx`; returns (x, height,
+/// beta_y, beta_x) per position.
+fn sweep<R: Road>(env: &mut Enveloper, road: &R, x0: f64, x1: f64, dx: f64) -> Vec<[f64; 4]> {
+    let n = ((x1 - x0) / dx).round() as usize;
+    (0..=n)
+        .map(|i| {
+            let x = x0 + i as f64 * dx;
+            env.update(road, &pose(x, 0.0, 0.0, 10.0), A, B);
+            let e = env.envelope();
+            [x, e.height, e.beta_y, e.beta_x]
+        })
+        .collect()
+}
+
+#[test]
+fn flat_road_gives_the_level_plane_at_its_height() {
+    let road = Plane {
+        z0: 0.123,
+        sx: 0.0,
+        sy: 0.0,
+    };
+    let mut env = Enveloper::new(EnvelopeParams::tno_205_60r15(), B).unwrap();
+    for (i, yaw) in [0.0, 0.7, -2.0, 3.1].into_iter().enumerate() {
+        let p = env.update(&road, &pose(5.0 * i as f64, -3.0, yaw, 10.0), A, B);
+        assert!((p.p_ER_E.z - 0.123).abs() < 1e-12);
+        assert!((p.n_R_E.z - 1.0).abs() < 1e-12);
+        let e = env.envelope();
+        assert!(e.beta_x.abs() < 1e-12 && e.beta_y.abs() < 1e-12);
+        assert!(e.d_beta_y_dt.abs() < 1e-9 && e.curvature.abs() < 1e-9);
+    }
+}
+
+/// On a planar road every cam rises by the same lift L(m) = max_d (m·d − z_low(d))
+/// over the fine grid of road points (spacing ROAD_INCREMENT/4), so the slopes are exact
+/// and the height is the road's plus L.
+#[test]
+fn inclined_plane_is_reproduced_with_the_analytic_cam_lift() {
+    let p = EnvelopeParams::tno_205_60r15();
+    let (sx, sy) = (0.05, -0.03);
+    let road = Plane { z0: 0.2, sx, sy };
+    for yaw in [0.0f64, 0.4] {
+        let mut env = Enveloper::new(p, B).unwrap();
+        let (x, y) = (1.3, 0.4);
+        let plane = env.update(&road, &pose(x, y, yaw, 10.0), A, B);
+        let e = *env.envelope();
+        // slope along the heading and across it
+        let m = sx * yaw.cos() + sy * yaw.sin();
+        let q = -sx * yaw.sin() + sy * yaw.cos();
+        assert!(
+            (e.beta_y.tan() - m).abs() < 1e-9,
+            "{} vs {m}",
+            e.beta_y.tan()
+        );
+        assert!(
+            (e.beta_x.tan() - q).abs() < 1e-9,
+            "{} vs {q}",
+            e.beta_x.tan()
+        );
+        let h = p.road_increment / 4.0;
+        let reach = contour_reach(p.max_step, p.a_e, p.b_e, p.c_e);
+        let lift = (0..=(reach / h) as i64)
+            .map(|d| {
+                let d = d as f64 * h;
+                (m.abs() * d - contour_height(d, p.a_e, p.b_e, p.c_e)).max(0.0)
+            })
+            .fold(0.0, f64::max);
+        assert!(lift > 0.0 && lift < 1e-4, "lift {lift}");
+        assert!((e.height - (road.height(x, y) + lift)).abs() < 1e-12);
+        // the normal is that of the plane z = z0 + sx·x + sy·y
+        let n = Vec3::new(-sx, -sy, 1.0).normalize();
+        assert!((plane.n_R_E.into_inner() - n).norm() < 1e-9);
+        // the continuous optimum lies within one fine step of the sampled one
+        let cont = (0..=100_000)
+            .map(|i| {
+                let d = reach * i as f64 / 100_000.0;
+                m.abs() * d - contour_height(d, p.a_e, p.b_e, p.c_e)
+            })
+            .fold(0.0, f64::max);
+        // bound: z_low''(3.5 mm)·h²/8 ≈ 7.5 m⁻¹ · (2.5 mm)² / 8 ≈ 6e-6 m
+        assert!(cont - lift < 1e-5, "{cont} vs {lift}");
+    }
+}
+
+/// seed Eq. (1) for 2 × 2 cams, from the four cam heights.
+#[test]
+fn two_by_two_cams_reduce_to_seed_equation_1() {
+    let p = EnvelopeParams {
+        n_width: 2,
+        n_length: 2,
+        ..EnvelopeParams::tno_205_60r15()
+    };
+    let road = cleat(0.01, 0.02, 1.0, 30.0);
+    let mut env = Enveloper::new(p, B).unwrap();
+    let ls = p.p_ls * 2.0 * A;
+    let mut seen = 0;
+    for i in 0..200 {
+        let x = 0.8 + i as f64 * 0.002;
+        env.update(&road, &pose(x, 0.0, 0.0, 10.0), A, B);
+        let z = env.cam_heights(); // [right rear, right front, left rear, left front]
+        assert_eq!(env.rows_y(), &[-B, B]);
+        let (zrr, zfr, zrl, zfl) = (z[0], z[1], z[2], z[3]);
+        let e = env.envelope();
+        assert!((e.height - (zfl + zrl + zfr + zrr) / 4.0).abs() < 1e-14);
+        assert!((e.beta_y.tan() - (zfl - zrl + zfr - zrr) / (2.0 * ls)).abs() < 1e-12);
+        assert!((e.beta_x.tan() - (zfl - zfr + zrl - zrr) / (2.0 * 2.0 * B)).abs() < 1e-12);
+        if e.beta_x.abs() > 1e-3 {
+            seen += 1;
+        }
+    }
+    assert!(seen > 10);
+}
+
+/// One cam over a sharp step of height H follows the mirrored contour
+/// `z(X) = H − z_low(x_e − X)` for x_e − x_c(H) ≤ X ≤ x_e, and the tandem gives
+/// w(X) = ½[z(X + l_s/2) + z(X − l_s/2)]: an effective step longer and smoother than
+/// the step. With a 0.5 mm road increment the sampled wall lies within 0.5 mm of the
+/// edge, which bounds the error by 0.5 mm × the contour slope at H (< 0.3).
+#[test]
+fn step_effective_height_is_the_mirrored_contour_of_both_cams() {
+    let p = EnvelopeParams {
+        road_increment: 0.0005,
+        ..EnvelopeParams::tno_205_60r15()
+    };
+    let (h, xe) = (0.01, 1.0);
+    let road = step(h, xe);
+    let mut env = Enveloper::new(p, B).unwrap();
+    let ls = p.p_ls * 2.0 * A;
+    let cam = |x: f64| {
+        if x >= xe {
+            h
+        } else {
+            (h - contour_height(xe - x, p.a_e, p.b_e, p.c_e)).max(0.0)
+        }
+    };
+    let mut worst: f64 = 0.0;
+    for row in sweep(&mut env, &road, 0.7, 1.3, 0.001) {
+        let expect = 0.5 * (cam(row[0] + 0.5 * ls) + cam(row[0] - 0.5 * ls));
+        worst = worst.max((row[1] - expect).abs());
+        assert!(row[3].abs() < 1e-12, "2D step gives no road camber");
+    }
+    assert!(worst < 1.5e-4, "worst error {worst} m");
+}
+
+/// With the .tir's 10 mm road increment: monotone, continuous, and spread over
+/// l_s + x_c(H) instead of a jump. The edge sits between two road samples (1.00, 1.01 m),
+/// so the sampled wall is a ramp whose top corner is the sample at 1.01 m: the front cam
+/// starts to climb at x_c(H) before it, the rear cam reaches the top l_s/2 after it.
+#[test]
+fn step_effective_height_is_smooth_and_longer_than_the_step() {
+    let p = EnvelopeParams::tno_205_60r15();
+    let (h, xe) = (0.01, 1.005);
+    let corner = 1.01;
+    let road = step(h, xe);
+    let mut env = Enveloper::new(p, B).unwrap();
+    let ls = p.p_ls * 2.0 * A;
+    let xc = contour_reach(h, p.a_e, p.b_e, p.c_e);
+    let rows = sweep(&mut env, &road, 0.6, 1.4, 0.0005);
+    let mut prev = rows[0][1];
+    let mut max_rate: f64 = 0.0;
+    for r in &rows {
+        assert!(r[1] >= prev - 1e-12, "monotone at x = {}", r[0]);
+        max_rate = max_rate.max((r[1] - prev) / 0.0005);
+        prev = r[1];
+    }
+    // slope of w bounded by the steepest part of the contour (≈0.4 at 10 mm, Eq. 2):
+    // the obstacle's vertical wall is gone
+    assert!(max_rate < 0.5, "max dw/dx {max_rate}");
+    let first = rows.iter().find(|r| r[1] > 1e-6).unwrap()[0];
+    let full = rows.iter().find(|r| r[1] > h - 1e-9).unwrap()[0];
+    assert!(
+        (first - (corner - ls / 2.0 - xc)).abs() < 1e-3,
+        "starts at {first}"
+    );
+    assert!(
+        (full - (corner + ls / 2.0)).abs() < 1e-3,
+        "complete at {full}"
+    );
+}
+
+/// A 2D cleat: βx = 0 exactly; w is one smooth hump spanning L' + l_s + 2·x_c(H), far
+/// longer than the cleat, and (for L < l_s) lower than it. The cleat (1.005–1.025 m)
+/// is sampled at 1.01 and 1.02 m, so its sampled top is L' = L − Δ = 10 mm long.
+#[test]
+fn cleat_2d_has_no_camber_and_a_long_low_hump() {
+    let p = EnvelopeParams::tno_205_60r15();
+    let (h, len, x0) = (0.01, 0.02, 1.005);
+    let road = cleat(h, len, x0, 0.0);
+    let mut env = Enveloper::new(p, B).unwrap();
+    let ls = p.p_ls * 2.0 * A;
+    let xc = contour_reach(h, p.a_e, p.b_e, p.c_e);
+    let rows = sweep(&mut env, &road, 0.6, 1.4, 0.0005);
+    for r in &rows {
+        assert!(r[3].abs() < 1e-12);
+    }
+    let on: Vec<_> = rows.iter().filter(|r| r[1] > 1e-6).collect();
+    let span = on.last().unwrap()[0] - on[0][0];
+    let expect = len - p.road_increment + ls + 2.0 * xc;
+    assert!((span - expect).abs() < 1e-3, "span {span} vs {expect}");
+    let peak = rows.iter().map(|r| r[1]).fold(0.0, f64::max);
+    // one cam on top and the other (l_s behind) still low: at least h/2, never h
+    assert!(peak < 0.8 * h && peak >= 0.5 * h - 1e-12, "peak {peak}");
+    // βy is antisymmetric about the cleat centre: up, then down
+    let bmax = rows.iter().map(|r| r[2]).fold(f64::MIN, f64::max);
+    let bmin = rows.iter().map(|r| r[2]).fold(f64::MAX, f64::min);
+    assert!(
+        bmax > 0.01 && (bmax + bmin).abs() < 0.1 * bmax,
+        "{bmax} {bmin}"
+    );
+}
+
+/// An oblique cleat (43.5°, left end first): a βx pulse, positive then negative, zero
+/// before and after; mirroring the cleat mirrors the pulse exactly.
+#[test]
+fn oblique_cleat_gives_a_road_camber_pulse_that_mirrors() {
+    let p = EnvelopeParams::tno_205_60r15();
+    let left = cleat(0.01, 0.02, 1.0, 43.5);
+    let right = cleat(0.01, 0.02, 1.0, -43.5);
+    let a = sweep(&mut Enveloper::new(p, B).unwrap(), &left, 0.5, 1.5, 0.001);
+    let b = sweep(&mut Enveloper::new(p, B).unwrap(), &right, 0.5, 1.5, 0.001);
+    for (ra, rb) in a.iter().zip(&b) {
+        assert!((ra[3] + rb[3]).abs() < 1e-12);
+        assert!((ra[1] - rb[1]).abs() < 1e-12);
+    }
+    let (imax, bmax) = a
+        .iter()
+        .enumerate()
+        .fold((0, 0.0), |m, (i, r)| if r[3] > m.1 { (i, r[3]) } else { m });
+    let (imin, bmin) = a
+        .iter()
+        .enumerate()
+        .fold((0, 0.0), |m, (i, r)| if r[3] < m.1 { (i, r[3]) } else { m });
+    assert!(bmax > 0.01 && bmin < -0.01, "βx pulse {bmax} {bmin}");
+    assert!(imax < imin, "left side rises first");
+    assert!(a[0][3] == 0.0 && a.last().unwrap()[3] == 0.0);
+}
+
+/// The incremental cache gives the same result as a fresh enveloper at every pose,
+/// driving forwards, backwards, standing still and jumping.
+#[test]
+fn cache_matches_a_fresh_computation() {
+    let p = EnvelopeParams::tno_205_60r15();
+    let road = cleat(0.012, 0.03, 1.0, 25.0);
+    let mut env = Enveloper::new(p, B).unwrap();
+    let mut x = 0.7;
+    let moves = [
+        0.0021, 0.0021, 0.0, -0.004, 0.013, 0.0007, -0.02, 0.3, 0.0021,
+    ];
+    for i in 0..600 {
+        x += moves[i % moves.len()] * if i > 300 { -1.0 } else { 1.0 };
+        let ps = pose(x, 0.02, 0.0, 10.0);
+        let inc = env.update(&road, &ps, A, B);
+        let e = *env.envelope();
+        let mut fresh = Enveloper::new(p, B).unwrap();
+        let f = fresh.update(&road, &ps, A, B);
+        let g = *fresh.envelope();
+        assert!((e.height - g.height).abs() < 1e-9, "step {i} at x = {x}");
+        assert!((e.beta_x - g.beta_x).abs() < 1e-7 && (e.beta_y - g.beta_y).abs() < 1e-7);
+        assert!((inc.n_R_E.into_inner() - f.n_R_E.into_inner()).norm() < 1e-7);
+    }
+}
+
+/// dβy/dt is the time derivative of βy: compare with a central difference along the
+/// travel over a cleat (relative to the peak rate).
+#[test]
+fn d_beta_y_dt_is_the_rate_of_beta_y() {
+    let p = EnvelopeParams::tno_205_60r15();
+    let road = cleat(0.01, 0.02, 1.0, 0.0);
+    let speed = 10.0;
+    let dx = 0.0005;
+    let mut env = Enveloper::new(p, B).unwrap();
+    let mut rows = Vec::new();
+    for i in 0..1600 {
+        let x = 0.6 + i as f64 * dx;
+        env.update(&road, &pose(x, 0.0, 0.0, speed), A, B);
+        rows.push((env.envelope().beta_y, env.envelope().d_beta_y_dt));
+    }
+    let peak = rows.iter().map(|r| r.1.abs()).fold(0.0, f64::max);
+    assert!(peak > 1.0);
+    let mut err: f64 = 0.0;
+    for i in 4..rows.len() - 4 {
+        // average over ±4 samples to cross the node grid (2.5 mm)
+        let fd = (rows[i + 4].0 - rows[i - 4].0) / (8.0 * dx) * speed;
+        let avg = rows[i - 4..=i + 4].iter().map(|r| r.1).sum::<f64>() / 9.0;
+        err = err.max((fd - avg).abs());
+    }
+    assert!(err < 0.05 * peak, "err {err} of {peak}");
+}
+
+#[test]
+fn bad_parameters_and_inputs_are_rejected_or_harmless() {
+    let p = EnvelopeParams::tno_205_60r15();
+    let bad = EnvelopeParams { c_e: f64::NAN, ..p };
+    assert!(matches!(
+        Enveloper::new(bad, B),
+        Err(EnvelopeError::NotPositive {
+            key: "ELLIPS_ORDER",
+            ..
+        })
+    ));
+    let bad = EnvelopeParams { n_length: 1, ..p };
+    assert!(matches!(
+        Enveloper::new(bad, B),
+        Err(EnvelopeError::BadCount {
+            key: "ELLIPS_NLENGTH",
+            ..
+        })
+    ));
+    assert!(Enveloper::new(p, -1.0).is_err());
+    let road = cleat(0.01, 0.02, 1.0, 10.0);
+    let mut env = Enveloper::new(p, B).unwrap();
+    let good = env.update(&road, &pose(0.98, 0.0, 0.0, 10.0), A, B);
+    let mut nan = pose(0.99, 0.0, 0.0, 10.0);
+    nan.p_EC_E.x = f64::NAN;
+    assert_eq!(env.update(&road, &nan, A, B), good);
+    // non-finite contact size: the last spacing is kept
+    let q = env.update(&road, &pose(0.99, 0.0, 0.0, 10.0), f64::NAN, f64::INFINITY);
+    assert!(q.p_ER_E.z.is_finite() && q.n_R_E.z.is_finite());
+}
