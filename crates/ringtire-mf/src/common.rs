@@ -1,0 +1,147 @@
+//! Quantities every force and moment uses: normalised load and pressure, the starred
+//! slip variables, the friction scalings and the low-speed factor (Pacejka 2012
+//! §4.3.2, eqs. 4.E1–4.E8, as in MFeval `calculateBasic`).
+#![allow(non_snake_case)]
+
+use crate::conditions::Conditions;
+use crate::params::Coefficients;
+
+/// Small value against singularities [P2012 (4.E6a)].
+pub(crate) const EPS: f64 = 1e-6;
+
+/// MATLAB `sign`: −1, 0 or 1 (MFeval relies on sign(0) = 0 where it does not guard).
+#[inline]
+pub(crate) fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// MFeval's guarded sign: sign(0) := 1.
+#[inline]
+pub(crate) fn sign_nz(x: f64) -> f64 {
+    if x < 0.0 { -1.0 } else { 1.0 }
+}
+
+/// The Magic Formula `D sin(C atan(B x − E (B x − atan(B x))))` without D [P2012 (4.E9)].
+#[inline]
+pub(crate) fn mf_sin(B: f64, C: f64, E: f64, x: f64) -> f64 {
+    let bx = B * x;
+    (C * (bx - E * (bx - bx.atan())).atan()).sin()
+}
+
+/// The weighting function `cos(C atan(B x − E (B x − atan(B x))))` [P2012 (4.E51)].
+#[inline]
+pub(crate) fn mf_cos(B: f64, C: f64, E: f64, x: f64) -> f64 {
+    let bx = B * x;
+    (C * (bx - E * (bx - bx.atan())).atan()).cos()
+}
+
+/// cos(atan(x)) without trigonometry.
+#[inline]
+pub(crate) fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
+/// Turn-slip reduction factors ζ0…ζ8 [P2012 §4.3.3]; all 1 (ζ0 = 1) without turn slip.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Zeta {
+    pub z1: f64,
+    pub z2: f64,
+    pub z3: f64,
+    pub z5: f64,
+    pub z6: f64,
+    /// Spin φ [1/m] ([P2012 (4.76)] as modified by MFeval).
+    pub phi: f64,
+    /// Camber reduction factor εγ [P2012 (4.90)].
+    pub eps_gamma: f64,
+    /// True when turn slip is evaluated.
+    pub on: bool,
+}
+
+impl Zeta {
+    pub const NONE: Zeta = Zeta {
+        z1: 1.0,
+        z2: 1.0,
+        z3: 1.0,
+        z5: 1.0,
+        z6: 1.0,
+        phi: 0.0,
+        eps_gamma: 0.0,
+        on: false,
+    };
+}
+
+/// Per-evaluation basic quantities.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Common {
+    pub fz: f64,
+    pub kappa: f64,
+    pub gamma: f64,
+    pub vx: f64,
+    /// Fz0' = LFZO·FNOMIN [P2012 (4.E1)].
+    pub fz0p: f64,
+    /// dfz [P2012 (4.E2a)].
+    pub dfz: f64,
+    /// dpi [P2012 (4.E2b)].
+    pub dpi: f64,
+    /// α* (= α unless the tan α option is on) [P2012 (4.E3)].
+    pub alpha_s: f64,
+    /// γ* (= γ unless the tan α option is on; then sin γ) [P2012 (4.E4)].
+    pub gamma_s: f64,
+    /// cos α' = Vcx/Vc' [P2012 (4.E6)].
+    pub cos_alpha_p: f64,
+    /// λ*μx, λ*μy [P2012 (4.E7)] (LMUV = 0 as in MFeval).
+    pub lmux_s: f64,
+    pub lmuy_s: f64,
+    /// λ'μx, λ'μy [P2012 (4.E8)] with Aμ = 1 (MFeval: matches TNO).
+    pub lmux_p: f64,
+    pub lmuy_p: f64,
+    /// Low-speed smooth factor.
+    pub smooth: f64,
+    pub low_speed: bool,
+    pub alpha_star: bool,
+    pub limits: bool,
+}
+
+impl Common {
+    pub fn new(c: &Coefficients, s: &Conditions, alpha_star: bool, limits: bool) -> Self {
+        let fz0p = c.scaling.lfzo * c.vertical.fnomin; // (4.E1)
+        let dfz = (s.fz - fz0p) / fz0p; // (4.E2a)
+        let dpi = (s.p - c.operating_conditions.nompres) / c.operating_conditions.nompres; // (4.E2b)
+        let (alpha_s, gamma_s) = if alpha_star {
+            (s.alpha.tan() * sign(s.vx), s.gamma.sin()) // (4.E3), (4.E4)
+        } else {
+            (s.alpha, s.gamma)
+        };
+        let vsy = s.alpha.tan() * s.vx.abs(); // [P2012 (2.12)] in ISO
+        let vc = (s.vx * s.vx + vsy * vsy).sqrt();
+        let vc_p = vc + EPS * sign_nz(vc); // (4.E6a)
+        // Aμ = 1 and LMUV = 0: λ*μ = λ'μ = λμ (4.E7), (4.E8).
+        let (lmux, lmuy) = (c.scaling.lmux, c.scaling.lmuy);
+        Common {
+            fz: s.fz,
+            kappa: s.kappa,
+            gamma: s.gamma,
+            vx: s.vx,
+            fz0p,
+            dfz,
+            dpi,
+            alpha_s,
+            gamma_s,
+            cos_alpha_p: s.vx / vc_p, // (4.E6)
+            lmux_s: lmux,
+            lmuy_s: lmuy,
+            lmux_p: lmux,
+            lmuy_p: lmuy,
+            smooth: s.smooth,
+            low_speed: s.flags.contains(crate::conditions::LimitFlags::LOW_SPEED),
+            alpha_star,
+            limits,
+        }
+    }
+}

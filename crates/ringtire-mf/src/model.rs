@@ -1,0 +1,435 @@
+//! [`MagicFormula`]: a property file ready to evaluate, and the evaluation pipeline in
+//! MFeval's order (`Solver.fullSteadyState`).
+
+use std::path::Path;
+
+use crate::aligning::{self, MzInputs};
+use crate::carcass::{self, CarcassStiffness};
+use crate::common::{Common, Zeta};
+use crate::conditions::{Conditions, LimitFlags, MfInput};
+use crate::error::{TirError, TirWarning};
+use crate::params::{MfParams, MfVersion};
+use crate::vertical::{self, VerticalState};
+use crate::{lateral, longitudinal, overturning, patch, radii, rolling, tir, turn_slip};
+
+/// Evaluation switches, the digits of MFeval's `useMode`. The default is MFeval 111:
+/// combined slip, no α* = tan α, limits on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MfOptions {
+    /// Evaluate turn slip φt (useMode units digit 2).
+    pub turn_slip: bool,
+    /// Use α* = tan α·sgn Vx and γ* = sin γ as the book does (tens digit 2); TNO does not.
+    pub alpha_star: bool,
+    /// Apply the file's validity limits and the low-speed model (hundreds digit 1).
+    pub limits: bool,
+}
+
+impl Default for MfOptions {
+    fn default() -> Self {
+        Self {
+            turn_slip: false,
+            alpha_star: false,
+            limits: true,
+        }
+    }
+}
+
+impl MfOptions {
+    /// From an MFeval `useMode` such as 111, 121, 212.
+    pub fn from_use_mode(use_mode: u32) -> Option<Self> {
+        let (h, t, u) = (use_mode / 100, (use_mode / 10) % 10, use_mode % 10);
+        if !(1..=2).contains(&h) || !(1..=2).contains(&t) || !(1..=2).contains(&u) || use_mode > 999
+        {
+            return None;
+        }
+        Some(Self {
+            turn_slip: u == 2,
+            alpha_star: t == 2,
+            limits: h == 1,
+        })
+    }
+}
+
+/// Forces and moments at the contact point (ISO-W, MF-Tyre sign conventions) with the
+/// intermediate quantities the dynamics need. This is the hot path: no iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MfForces {
+    /// Longitudinal force Fx [N].
+    pub fx: f64,
+    /// Lateral force Fy [N].
+    pub fy: f64,
+    /// Vertical load used (after limits) [N].
+    pub fz: f64,
+    /// Overturning moment Mx [N m].
+    pub mx: f64,
+    /// Rolling-resistance moment My [N m].
+    pub my: f64,
+    /// Self-aligning moment Mz [N m].
+    pub mz: f64,
+    /// Pneumatic trail t [m].
+    pub t: f64,
+    /// Residual aligning moment Mzr [N m].
+    pub mzr: f64,
+    /// Longitudinal slip stiffness Kxκ = ∂Fx0/∂κ at κx = 0 [N].
+    pub kxk: f64,
+    /// Cornering stiffness Kyα = ∂Fy0/∂α at αy = 0 [N/rad] (negative in ISO-W for the usual files).
+    pub kya: f64,
+    /// Longitudinal friction coefficient μx [-].
+    pub mux: f64,
+    /// Lateral friction coefficient μy [-] (made positive when limits are on, as MFeval).
+    pub muy: f64,
+    /// κ used by the equations (after low-speed reduction and limits) [-].
+    pub kappa: f64,
+    /// α used by the equations [rad].
+    pub alpha: f64,
+    /// γ used by the equations [rad].
+    pub gamma: f64,
+    /// Pressure used [Pa].
+    pub p: f64,
+    /// Limits hit.
+    pub limits: LimitFlags,
+}
+
+/// [`MfForces`] plus the geometry and stiffness diagnostics of MFeval's output.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MfOutput {
+    /// Forces, moments and slip quantities.
+    pub forces: MfForces,
+    /// Wheel spin Ω, given or estimated [rad/s].
+    pub omega: f64,
+    /// Effective rolling radius Re [m].
+    pub re: f64,
+    /// Free radius at this spin R_Ω [m].
+    pub r_omega: f64,
+    /// Loaded radius Rl [m].
+    pub rl: f64,
+    /// Vertical deflection ρ [m].
+    pub rho: f64,
+    /// Contact half-length a [m].
+    pub a: f64,
+    /// Contact half-width b [m].
+    pub b: f64,
+    /// Carcass stiffnesses (Cz here is the tangent Cz of the file at this pressure).
+    pub stiffness: CarcassStiffness,
+    /// Secant vertical stiffness Fz/ρ [N/m] (MFeval's Cz output).
+    pub cz_secant: f64,
+    /// Longitudinal relaxation length σx [m].
+    pub sigma_x: f64,
+    /// Lateral relaxation length σy [m].
+    pub sigma_y: f64,
+}
+
+/// A Magic Formula tyre: the property file in SI plus evaluation options.
+#[derive(Debug, Clone)]
+pub struct MagicFormula {
+    params: MfParams,
+    warnings: Vec<TirWarning>,
+    options: MfOptions,
+    origin: String,
+}
+
+impl MagicFormula {
+    /// Reads a .tir property file.
+    pub fn from_file(path: &Path) -> Result<Self, TirError> {
+        let bytes = std::fs::read(path).map_err(|source| TirError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let text = String::from_utf8_lossy(&bytes);
+        Self::from_tir_str(&text, &path.display().to_string())
+    }
+
+    /// Reads property-file text; `origin` names it in errors.
+    pub fn from_tir_str(text: &str, origin: &str) -> Result<Self, TirError> {
+        let doc = tir::parse(text, origin)?;
+        let (params, warnings) = MfParams::from_document(&doc, origin)?;
+        Ok(Self::from_params(params, warnings, origin))
+    }
+
+    /// A model from parameters built or edited in code.
+    pub fn from_params(params: MfParams, warnings: Vec<TirWarning>, origin: &str) -> Self {
+        Self {
+            params,
+            warnings,
+            options: MfOptions::default(),
+            origin: origin.to_string(),
+        }
+    }
+
+    /// The same tyre with other options.
+    pub fn with_options(mut self, options: MfOptions) -> Self {
+        self.options = options;
+        self
+    }
+
+    /// The evaluation options.
+    pub fn options(&self) -> MfOptions {
+        self.options
+    }
+
+    /// Findings of the reader (unknown keys, inferred version, ...).
+    pub fn warnings(&self) -> &[TirWarning] {
+        &self.warnings
+    }
+
+    /// Every value of the file in SI, by section.
+    pub fn params(&self) -> &MfParams {
+        &self.params
+    }
+
+    /// Where the file came from.
+    pub fn origin(&self) -> &str {
+        &self.origin
+    }
+
+    /// The formula generation.
+    pub fn version(&self) -> MfVersion {
+        self.params.version
+    }
+
+    /// Relative pressure change dpi [P2012 (4.E2b)] at `p` [Pa].
+    #[inline]
+    pub fn dpi(&self, p: f64) -> f64 {
+        let p0 = self.params.c.operating_conditions.nompres;
+        (p - p0) / p0
+    }
+
+    /// Relative load change dfz [P2012 (4.E2a)] at `fz` [N].
+    #[inline]
+    pub fn dfz(&self, fz: f64) -> f64 {
+        let fz0p = self.params.c.scaling.lfzo * self.params.c.vertical.fnomin;
+        (fz - fz0p) / fz0p
+    }
+
+    /// Steady-state forces and moments (the hot path: no allocation, no iteration unless
+    /// turn slip needs the spin estimate).
+    pub fn forces(&self, input: &MfInput) -> MfForces {
+        let s = Conditions::new(&self.params, input, self.options.limits);
+        let omega = if self.options.turn_slip {
+            self.spin(input, &s).0
+        } else {
+            0.0
+        };
+        self.forces_at(&s, omega)
+    }
+
+    /// Full evaluation: forces plus radii, contact patch, stiffnesses and relaxation lengths.
+    pub fn evaluate(&self, input: &MfInput) -> MfOutput {
+        let s = Conditions::new(&self.params, input, self.options.limits);
+        let (omega, re) = self.spin(input, &s);
+        let forces = self.forces_at(&s, omega);
+        let c = &self.params.c;
+        let version = self.params.version;
+        let dpi = self.dpi(s.p);
+        let r_omega = radii::free_radius(c, omega);
+        let st = VerticalState {
+            gamma: s.gamma,
+            omega,
+            p: s.p,
+            fx: forces.fx,
+            fy: forces.fy,
+        };
+        let fz_rl = if version == MfVersion::Mf62 {
+            s.fz_u
+        } else {
+            s.fz_low
+        };
+        let (rl, mut rho) = vertical::loaded_radius(c, version, &st, dpi, fz_rl, r_omega);
+        if forces.fz == 0.0 {
+            rho = 1e-6; // MFeval: avoid Fz/0
+        }
+        let (a, b) = patch::half_length_width(c, version, s.fz_u, dpi);
+        let stiffness = carcass::stiffness(c, self.dfz(s.fz), dpi);
+        let (sigma_x, sigma_y) = carcass::relaxation(
+            c,
+            version,
+            s.fz,
+            s.gamma,
+            &stiffness,
+            forces.kxk,
+            forces.kya,
+        );
+        MfOutput {
+            forces,
+            omega,
+            re,
+            r_omega,
+            rl,
+            rho,
+            a,
+            b,
+            stiffness,
+            cz_secant: forces.fz / rho,
+            sigma_x,
+            sigma_y,
+        }
+    }
+
+    /// (Ω, Re): the given spin, or MFeval's estimate from Vx and κ.
+    fn spin(&self, input: &MfInput, s: &Conditions) -> (f64, f64) {
+        let c = &self.params.c;
+        let dpi = self.dpi(s.p);
+        match input.omega {
+            Some(w) if w != 0.0 => (w, radii::effective_radius(c, s.fz_u, w, dpi)),
+            _ => radii::omega_estimate(c, s.fz_u, s.kappa_u, s.vx, dpi),
+        }
+    }
+
+    fn forces_at(&self, s: &Conditions, omega: f64) -> MfForces {
+        let c = &self.params.c;
+        let version = self.params.version;
+        let o = self.options;
+        let k = Common::new(c, s, o.alpha_star, o.limits);
+        let z = if o.turn_slip {
+            turn_slip::zeta(c, s, &k, omega)
+        } else {
+            Zeta::NONE
+        };
+        let fx0 = longitudinal::pure(c, &k, &z);
+        let fy0 = lateral::pure(c, version, &k, &z, k.gamma_s);
+        let fy0_g0 = if k.gamma_s == 0.0 {
+            fy0.fy0
+        } else {
+            let z0 = Zeta {
+                on: o.turn_slip,
+                ..z
+            };
+            lateral::pure(c, version, &k, &z0, 0.0).fy0
+        };
+        let fx = longitudinal::g_xa(c, &k) * fx0.fx0; // (4.E50)
+        let gyk = lateral::g_yk(c, &k);
+        let svyk = lateral::sv_yk(c, &k, &z, fy0.muy);
+        let fy = gyk * fy0.fy0 + svyk; // (4.E58)
+        let mx = overturning::mx(c, s.fz, s.gamma, k.dpi, fy);
+        let my = rolling::my(c, version, s, fx);
+        let fz_m = if o.limits {
+            if s.fz <= 0.0 { 0.0 } else { s.fz_low }
+        } else {
+            s.fz
+        };
+        let m = MzInputs {
+            fz_m,
+            phit: s.phit,
+            fy: fy0,
+            fy0_g0,
+            Gyk: gyk,
+            Kxk: fx0.Kxk,
+            fx,
+            fy_c: fy,
+            SVyk: svyk,
+        };
+        let mz = aligning::mz(c, version, &k, &z, &m);
+        let muy = if o.limits { fy0.muy.abs() } else { fy0.muy };
+        MfForces {
+            fx,
+            fy,
+            fz: s.fz,
+            mx,
+            my,
+            mz: mz.mz,
+            t: mz.t,
+            mzr: mz.mzr,
+            kxk: fx0.Kxk,
+            kya: fy0.Kya,
+            mux: fx0.mux,
+            muy,
+            kappa: s.kappa,
+            alpha: s.alpha,
+            gamma: s.gamma,
+            p: s.p,
+            limits: s.flags,
+        }
+    }
+
+    // ---- Constructive relations (cheap; for the rigid ring and the vehicle) ----
+
+    /// Free radius of the spinning tyre R_Ω [m] at spin `omega` [rad/s].
+    pub fn free_radius(&self, omega: f64) -> f64 {
+        radii::free_radius(&self.params.c, omega)
+    }
+
+    /// Effective rolling radius Re [m] at load `fz` [N], spin `omega` [rad/s], pressure `p` [Pa].
+    pub fn effective_rolling_radius(&self, fz: f64, omega: f64, p: f64) -> f64 {
+        radii::effective_radius(&self.params.c, fz.max(0.0), omega, self.dpi(p))
+    }
+
+    /// Vertical load [N] at deflection `rho` = R_Ω − Rl [m] (MF 5.2/6.1 explicit; MF 6.2
+    /// with camber, Fx/Fy terms; bottoming included). Returns 0 for `rho` ≤ 0.
+    pub fn vertical_load(&self, rho: f64, st: &VerticalState) -> f64 {
+        let c = &self.params.c;
+        let r_omega = radii::free_radius(c, st.omega);
+        vertical::load(
+            c,
+            self.params.version,
+            st,
+            self.dpi(st.p),
+            r_omega - rho,
+            r_omega,
+        )
+    }
+
+    /// Deflection ρ = R_Ω − Rl [m] at load `fz` [N] (inverse of [`Self::vertical_load`]).
+    pub fn deflection(&self, fz: f64, st: &VerticalState) -> f64 {
+        let c = &self.params.c;
+        let r_omega = radii::free_radius(c, st.omega);
+        let (rl, _) = vertical::loaded_radius(
+            c,
+            self.params.version,
+            st,
+            self.dpi(st.p),
+            fz.max(0.0),
+            r_omega,
+        );
+        r_omega - rl
+    }
+
+    /// Loaded radius Rl [m] at load `fz` [N].
+    pub fn loaded_radius(&self, fz: f64, st: &VerticalState) -> f64 {
+        self.free_radius(st.omega) - self.deflection(fz, st)
+    }
+
+    /// Contact half-length a and half-width b [m] at load `fz` [N], pressure `p` [Pa].
+    pub fn contact_patch(&self, fz: f64, p: f64) -> (f64, f64) {
+        patch::half_length_width(&self.params.c, self.params.version, fz, self.dpi(p))
+    }
+
+    /// Carcass stiffnesses Cx, Cy, Cψ, Cz at load `fz` [N], pressure `p` [Pa].
+    pub fn carcass_stiffness(&self, fz: f64, p: f64) -> CarcassStiffness {
+        carcass::stiffness(&self.params.c, self.dfz(fz), self.dpi(p))
+    }
+
+    /// Slip stiffnesses (Kxκ [N], Kyα [N/rad]) at load `fz`, inclination `gamma`, pressure `p`
+    /// (pure slip, no turn slip, no limits).
+    pub fn slip_stiffness(&self, fz: f64, gamma: f64, p: f64) -> (f64, f64) {
+        let c = &self.params.c;
+        let input = MfInput {
+            fz,
+            kappa: 0.0,
+            alpha: 0.0,
+            gamma,
+            phit: 0.0,
+            vx: c.model.longvl,
+            p: Some(p),
+            omega: None,
+        };
+        let s = Conditions::new(&self.params, &input, false);
+        let k = Common::new(c, &s, self.options.alpha_star, false);
+        let kxk = longitudinal::pure(c, &k, &Zeta::NONE).Kxk;
+        (kxk, lateral::kya(c, &k, 1.0, k.gamma_s))
+    }
+
+    /// Relaxation lengths (σx, σy) [m] at load `fz`, inclination `gamma`, pressure `p`.
+    pub fn relaxation_lengths(&self, fz: f64, gamma: f64, p: f64) -> (f64, f64) {
+        let (kxk, kya) = self.slip_stiffness(fz, gamma, p);
+        let stiffness = self.carcass_stiffness(fz, p);
+        carcass::relaxation(
+            &self.params.c,
+            self.params.version,
+            fz,
+            gamma,
+            &stiffness,
+            kxk,
+            kya,
+        )
+    }
+}
