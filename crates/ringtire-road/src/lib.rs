@@ -7,6 +7,7 @@
 #![warn(missing_docs)]
 
 pub mod config;
+pub mod crg;
 pub mod error;
 pub mod flat;
 pub mod layers;
@@ -14,6 +15,7 @@ pub mod obstacle;
 pub mod profile;
 
 pub use config::{ObstacleConfig, RoadConfig};
+pub use crg::CrgRoad;
 pub use error::RoadError;
 pub use flat::Flat;
 pub use layers::Layers;
@@ -52,6 +54,8 @@ pub enum AnyRoad {
     Obstacle(Obstacle),
     /// Two wheel-track profiles.
     Profile(TrackProfile),
+    /// An OpenCRG surface.
+    Crg(Box<CrgRoad>),
     /// A sum of roads.
     Layers(Layers),
 }
@@ -63,6 +67,7 @@ impl Road for AnyRoad {
             AnyRoad::Flat(r) => r.height(x, y),
             AnyRoad::Obstacle(r) => r.height(x, y),
             AnyRoad::Profile(r) => r.height(x, y),
+            AnyRoad::Crg(r) => r.height(x, y),
             AnyRoad::Layers(r) => r.height(x, y),
         }
     }
@@ -73,6 +78,7 @@ impl Road for AnyRoad {
             AnyRoad::Flat(r) => r.friction(x, y),
             AnyRoad::Obstacle(r) => r.friction(x, y),
             AnyRoad::Profile(r) => r.friction(x, y),
+            AnyRoad::Crg(r) => r.friction(x, y),
             AnyRoad::Layers(r) => r.friction(x, y),
         }
     }
@@ -82,6 +88,7 @@ impl Road for AnyRoad {
             AnyRoad::Flat(r) => r.heights(xy, z),
             AnyRoad::Obstacle(r) => r.heights(xy, z),
             AnyRoad::Profile(r) => r.heights(xy, z),
+            AnyRoad::Crg(r) => r.heights(xy, z),
             AnyRoad::Layers(r) => r.heights(xy, z),
         }
     }

@@ -1,0 +1,247 @@
+//! OpenCRG heights against the official C library (PyPI `pycrg` 2.2.0, default options),
+//! on every file in `data/crg`: z to 1e-6 m, u and v to 1e-6 m, on points inside, on and
+//! near the borders, far outside (border modes) and around curved reference lines.
+//! Needs `python3` with `pycrg` (`.ci/requirements.txt`); fails clearly without it.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use rand::{RngExt, SeedableRng};
+use ringtire_road::crg::CrgHistory;
+use ringtire_road::{CrgRoad, Road};
+
+const TOL_M: f64 = 1e-6;
+
+fn data_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/crg")
+}
+
+/// Test points: (kind, a, b) with kind "uv" or "xy"; `scale` thins them out.
+fn points(road: &CrgRoad, seed: u64, scale: usize) -> Vec<(&'static str, f64, f64)> {
+    let (u0, u1) = road.u_range();
+    let (v0, v1) = road.v_range();
+    let (lu, lv) = (u1 - u0, v1 - v0);
+    let mut p = Vec::new();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    // a (u, v) lattice from well before to well after the surface, both in (u, v) and,
+    // mapped to the world, in (x, y); exact borders included
+    let nu = 36 / scale;
+    let us: Vec<f64> = (0..=nu)
+        .map(|i| u0 - 0.2 * lu + 1.4 * lu * i as f64 / nu as f64)
+        .chain([u0, u1])
+        .collect();
+    let vs: Vec<f64> = (0..=16)
+        .map(|i| v0 - 0.5 * lv + 2.0 * lv * i as f64 / 16.0)
+        .chain([v0, v1, 0.0])
+        .collect();
+    for &u in &us {
+        for &v in &vs {
+            p.push(("uv", u, v));
+        }
+    }
+    // random points over the surface and its surroundings
+    for _ in 0..600 / scale {
+        let u = u0 - 0.1 * lu + 1.2 * lu * rng.random::<f64>();
+        let v = v0 - 0.3 * lv + 1.6 * lv * rng.random::<f64>();
+        p.push(("uv", u, v));
+        let (x, y) = road.uv_to_xy(u, v);
+        p.push(("xy", x, y));
+    }
+    // a track along the surface, as a wheel would sample it (exercises the history)
+    let n_track = 400 / scale;
+    for i in 0..n_track {
+        let u = u0 - 0.05 * lu + 1.1 * lu * i as f64 / n_track as f64;
+        let v = v0 + lv * (0.3 + 0.2 * (i as f64 * 0.05).sin());
+        let (x, y) = road.uv_to_xy(u, v);
+        p.push(("xy", x, y));
+    }
+    // a world bounding box around the reference line, with margins
+    let mut bb = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    for i in 0..=200 {
+        let u = u0 + lu * i as f64 / 200.0;
+        for v in [v0, v1] {
+            let (x, y) = road.uv_to_xy(u, v);
+            bb = [bb[0].min(x), bb[1].max(x), bb[2].min(y), bb[3].max(y)];
+        }
+    }
+    let m = 0.2 * (bb[1] - bb[0]).max(bb[3] - bb[2]);
+    for _ in 0..400 / scale {
+        let x = bb[0] - m + (bb[1] - bb[0] + 2.0 * m) * rng.random::<f64>();
+        let y = bb[2] - m + (bb[3] - bb[2] + 2.0 * m) * rng.random::<f64>();
+        p.push(("xy", x, y));
+    }
+    p
+}
+
+fn run_oracle(crg: &Path, pts: &[(&str, f64, f64)], dir: &Path) -> Vec<Vec<f64>> {
+    let input = dir.join("points.csv");
+    let output = dir.join("oracle.csv");
+    let mut text = String::from("kind,a,b\n");
+    for (k, a, b) in pts {
+        text.push_str(&format!("{k},{a:e},{b:e}\n"));
+    }
+    std::fs::write(&input, text).unwrap();
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pycrg_oracle.py");
+    let status = Command::new("python3")
+        .arg(&script)
+        .arg(crg)
+        .arg(&input)
+        .arg(&output)
+        .status()
+        .unwrap_or_else(|e| {
+            panic!("cannot run python3 ({e}); the OpenCRG oracle needs python3 with pycrg==2.2.0")
+        });
+    assert!(
+        status.success(),
+        "the pycrg oracle failed (exit {status}); install it with `pip install pycrg==2.2.0`"
+    );
+    std::fs::read_to_string(&output)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .skip(1)
+                .map(|s| s.parse::<f64>().unwrap())
+                .collect()
+        })
+        .collect()
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a.is_nan() && b.is_nan()) || (a - b).abs() <= TOL_M
+}
+
+/// Compares one file with the oracle; returns the mismatches.
+fn compare(file: &Path, seed: u64, scale: usize, dir: &Path) -> Vec<String> {
+    let road = CrgRoad::from_file(file).unwrap_or_else(|e| panic!("{e}"));
+    let pts = points(&road, seed, scale);
+    let reference = run_oracle(file, &pts, dir);
+    let name = file.file_name().unwrap().to_string_lossy().to_string();
+    let mut history = CrgHistory::default();
+    let mut worst = [0.0f64; 3];
+    let mut failures = Vec::new();
+    for (&(kind, a, b), r) in pts.iter().zip(&reference) {
+        let (ours, theirs): (Vec<f64>, Vec<f64>) = if kind == "uv" {
+            let (x, y) = road.uv_to_xy(a, b);
+            (vec![road.uv_to_z(a, b), x, y], r[..3].to_vec())
+        } else {
+            let (u, v) = road.xy_to_uv(a, b);
+            let (us, vs) = road.xy_to_uv_tracked(a, b, &mut history);
+            let z = road.uv_to_z(u, v);
+            let h = road.height(a, b);
+            assert!(h.is_finite() && close(h, if z.is_nan() { 0.0 } else { z }));
+            (vec![u, v, z, us, vs, road.uv_to_z(us, vs)], r.clone())
+        };
+        for (i, (o, t)) in ours.iter().zip(&theirs).enumerate() {
+            if !close(*o, *t) {
+                failures.push(format!(
+                    "{name} {kind}({a}, {b}) value {i}: ours {o}, pycrg {t}"
+                ));
+            } else if o.is_finite() {
+                worst[i % 3] = worst[i % 3].max((o - t).abs());
+            }
+        }
+    }
+    eprintln!(
+        "{name}: {} points, max |Δ| = {:.1e} {:.1e} {:.1e}",
+        pts.len(),
+        worst[0],
+        worst[1],
+        worst[2]
+    );
+    failures
+}
+
+fn report(mut failures: Vec<String>) {
+    let n = failures.len();
+    failures.truncate(30);
+    assert!(
+        n == 0,
+        "{n} mismatches, first ones:\n{}",
+        failures.join("\n")
+    );
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("ringtire-crg-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn heights_match_pycrg_on_every_file() {
+    let dir = temp_dir("files");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(data_dir())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "crg"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 9, "expected the OpenCRG samples in data/crg");
+    let mut failures = Vec::new();
+    for (k, file) in files.iter().enumerate() {
+        failures.extend(compare(file, k as u64, 1, &dir));
+    }
+    report(failures);
+}
+
+/// Option and modifier blocks inserted into copies of the samples: every border mode,
+/// offsets, smoothing zones, closed-track continuation, raw data (empty MODS, NaNs kept),
+/// scaling, NaN treatment, and repositioning by reference point and by offsets.
+const VARIANTS: [&str; 12] = [
+    "$ROAD_CRG_OPTS\nBORDER_MODE_U = 0\nBORDER_MODE_V = 0\n$\n",
+    "$ROAD_CRG_OPTS\nBORDER_MODE_U = 1\nBORDER_MODE_V = 1\nBORDER_OFFSET_U = 0.05\nBORDER_OFFSET_V = -0.02\n$\n",
+    "$ROAD_CRG_OPTS\nBORDER_MODE_U = 2\nBORDER_MODE_V = 2\nBORDER_OFFSET_U = 0.05\nBORDER_OFFSET_V = -0.02\n$\n",
+    "$ROAD_CRG_OPTS\nBORDER_MODE_U = 3\nBORDER_MODE_V = 3\n$\n",
+    "$ROAD_CRG_OPTS\nBORDER_MODE_U = 4\nBORDER_MODE_V = 4\n$\n",
+    "$ROAD_CRG_OPTS\nBORDER_SMOOTH_UBEG = 2.5\nBORDER_SMOOTH_UEND = 1.5\n$\n",
+    "$ROAD_CRG_OPTS\nREFLINE_CONTINUATION = 1\n$\n",
+    "$ROAD_CRG_MODS\n$\n",
+    "$ROAD_CRG_MODS\nSCALE_Z_GRID = 2.0\nSCALE_SLOPE = 0.5\nSCALE_BANKING = 2.0\nSCALE_WIDTH = 1.5\nSCALE_LENGTH = 1.2\nSCALE_CURVATURE = 0.8\n$\n",
+    "$ROAD_CRG_MODS\nREFPOINT_U_FRACTION = 0.5\nREFPOINT_U_OFFSET = 0.3\nREFPOINT_V = 0.3\nREFPOINT_X = 100.0\nREFPOINT_Y = -50.0\nREFPOINT_Z = 2.0\nREFPOINT_PHI = 1.0\n$\n",
+    "$ROAD_CRG_MODS\nREFLINE_OFFSET_X = 5.0\nREFLINE_OFFSET_Y = -3.0\nREFLINE_OFFSET_Z = 0.4\nREFLINE_OFFSET_PHI = 0.3\nREFLINE_ROTCENTER_X = 2.0\nREFLINE_ROTCENTER_Y = 1.0\n$\n",
+    "$ROAD_CRG_MODS\nGRID_NAN_MODE = 1\nGRID_NAN_OFFSET = 0.1\n$\n",
+];
+
+/// A copy of `file` with `block` inserted before its `$KD_Definition` line.
+fn variant(file: &Path, block: &str, out: &Path) {
+    let bytes = std::fs::read(file).unwrap();
+    let needle = b"$KD_DEFINITION";
+    let at = (0..bytes.len() - needle.len())
+        .find(|&i| {
+            (i == 0 || bytes[i - 1] == b'\n')
+                && bytes[i..i + needle.len()].eq_ignore_ascii_case(needle)
+        })
+        .expect("a $KD_Definition line");
+    let mut v = bytes[..at].to_vec();
+    v.extend_from_slice(block.as_bytes());
+    v.extend_from_slice(&bytes[at..]);
+    std::fs::write(out, v).unwrap();
+}
+
+#[test]
+fn options_and_modifiers_match_pycrg() {
+    let dir = temp_dir("variants");
+    let mut failures = Vec::new();
+    let files = [
+        "handmade_straight.crg",
+        "handmade_curved_banked_sloped.crg",
+        "handmade_circle.crg",
+        "belgian_block.crg",
+        "handmade_arc.crg",
+    ];
+    for (i, name) in files.iter().enumerate() {
+        for (j, block) in VARIANTS.iter().enumerate() {
+            let out = dir.join(format!("v{j}_{name}"));
+            variant(&data_dir().join(name), block, &out);
+            failures.extend(compare(&out, (100 * i + j) as u64, 4, &dir));
+        }
+    }
+    report(failures);
+}
