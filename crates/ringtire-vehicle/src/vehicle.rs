@@ -1,0 +1,659 @@
+//! The full vehicle `Vehicle<T: Tire>`: sprung mass with 6 DOF (unit quaternion, no
+//! Euler singularity), four unsprung masses on their kinematic paths, four wheel spins,
+//! steering with column compliance, brakes with hydraulic lag, FWD driveline, optional
+//! drag; any tire model behind the [`Tire`] trait on each wheel, each with its own
+//! effective road plane.
+//!
+//! Equations of motion: Kane's method with generalised speeds u = (v_B, ω_B, ṡ₁…ṡ₄):
+//! body-frame velocity and angular velocity of the sprung mass and the four wheel-travel
+//! rates (Kane & Levinson, *Dynamics: Theory and Applications*, 1985, ch. 6). The
+//! 10 × 10 mass matrix couples body and wheel accelerations exactly; suspension forces
+//! are internal and appear only in the travel equations.
+//!
+//! DEVIATION: the unsprung masses are point masses at the wheel centres (their rotational
+//! inertia other than spin, the wheels' gyroscopic moments and the curvature term
+//! (∂²r/∂s²)ṡ² of the kinematic path are neglected; all are small for road vehicles).
+//!
+//! Integration (see `docs/vehicle.md`): one force evaluation per step, symplectic
+//! (semi-implicit) Euler for the mechanical states, linearly implicit wheel spin with
+//! the Moreau brake rule, exact exponential updates of the first-order lags.
+
+#![allow(non_snake_case)] // frame-explicit names (p_EC_E, q_EB), design.md §3
+
+use crate::brakes::{brake_torque, lag_update};
+use crate::driveline::{Gearbox, drive_torque};
+use crate::error::VehicleError;
+use crate::params::VehicleParams;
+use crate::steering::{road_wheel_angles, wheel_rate_gain};
+use crate::suspension::{anti_roll_bar, elastic_force, kinematics, spring_preload};
+use nalgebra::{SMatrix, SVector, UnitQuaternion};
+use ringtire_control::Measurements;
+use ringtire_core::{Channel, OdeState, Rot3, Vec3};
+use ringtire_tire::{EffectivePlane, Tire, TireInput, TireOutput};
+
+/// Gravitational acceleration [m/s²].
+pub const GRAVITY: f64 = 9.81;
+
+/// Wheel names in the fixed order FL, FR, RL, RR.
+pub const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
+
+/// Driver and controller commands for one step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Controls {
+    /// Steering-wheel angle [rad] (+ = left turn).
+    pub steering_wheel_angle: f64,
+    /// Throttle pedal in [0, 1].
+    pub throttle: f64,
+    /// Commanded brake line pressure per wheel FL, FR, RL, RR [Pa] (master-cylinder
+    /// pressure on all four without ABS).
+    pub brake_pressure: [f64; 4],
+}
+
+impl Controls {
+    /// The same brake pressure [Pa] on all four wheels.
+    pub fn with_brake(mut self, pressure: f64) -> Self {
+        self.brake_pressure = [pressure; 4];
+        self
+    }
+}
+
+/// How the run starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InitialConditions {
+    /// Forward speed [m/s] (≥ 0).
+    pub speed: f64,
+    /// CG position x, y in the earth frame [m].
+    pub position: [f64; 2],
+    /// Heading [rad].
+    pub yaw: f64,
+}
+
+impl Default for InitialConditions {
+    fn default() -> Self {
+        Self { speed: 0.0, position: [0.0; 2], yaw: 0.0 }
+    }
+}
+
+/// Mechanical and actuator state of the vehicle (the tires keep their own).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChassisState {
+    /// Sprung CG position in E [m].
+    pub p_E: Vec3,
+    /// Orientation of the body B in E.
+    pub q_EB: UnitQuaternion<f64>,
+    /// Sprung CG velocity in B [m/s].
+    pub v_B: Vec3,
+    /// Body angular velocity in B [rad/s].
+    pub w_B: Vec3,
+    /// Wheel travel (+ = jounce) FL, FR, RL, RR [m].
+    pub travel: [f64; 4],
+    /// Wheel travel rate [m/s].
+    pub travel_rate: [f64; 4],
+    /// Wheel spin rate relative to the carrier [rad/s] (+ rolling forward).
+    pub spin: [f64; 4],
+    /// Brake line pressure at each wheel after the hydraulic lag [Pa].
+    pub brake_pressure: [f64; 4],
+    /// Tire forces seen by the compliances after their lag: (Fx, Fy, Mz) [N, N, N m].
+    pub compliance_force: [Vec3; 4],
+}
+
+/// Per-corner constants derived at construction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Corner {
+    design: Vec3,
+    mass: f64,
+    spin_inertia: f64,
+    spring_preload: f64,
+    pressure: f64,
+}
+
+/// Everything one evaluation yields (kept as the recorded sample).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Evaluation {
+    tire: [TireOutput; 4],
+    steer: [f64; 4],
+    camber_rotation: [f64; 4],
+    drive: [f64; 4],
+    brake: [f64; 4],
+    spin_accel: [f64; 4],
+    body_accel: Vec3,
+    body_ang_accel: Vec3,
+    travel_accel: [f64; 4],
+    engine_speed: f64,
+    rack: f64,
+}
+
+/// The full vehicle with tire model `T` on all four wheels (each with its own state).
+#[derive(Debug, Clone)]
+pub struct Vehicle<T: Tire> {
+    params: VehicleParams,
+    tire: T,
+    corners: [Corner; 4],
+    state: ChassisState,
+    tire_state: [T::State; 4],
+    gearbox: Gearbox,
+    time: f64,
+    steering_wheel: f64,
+    steering_rate: f64,
+    controls: Controls,
+    sample: Evaluation,
+    sample_state: ChassisState,
+    sample_time: f64,
+    yaw_turns: f64,
+    last_yaw: f64,
+    lifted: [bool; 4],
+    warnings: Vec<String>,
+    scratch: Vec<f64>,
+}
+
+fn skew(r: &Vec3) -> SMatrix<f64, 3, 3> {
+    SMatrix::<f64, 3, 3>::new(0.0, -r.z, r.y, r.z, 0.0, -r.x, -r.y, r.x, 0.0)
+}
+
+impl<T: Tire> Vehicle<T> {
+    /// Build the vehicle at static equilibrium on `planes` (one per wheel), rolling
+    /// freely at `init.speed`.
+    pub fn new(params: VehicleParams, tire: T, init: InitialConditions, planes: &[EffectivePlane; 4]) -> Result<Self, VehicleError> {
+        if !(init.speed.is_finite() && init.speed >= 0.0) {
+            return Err(VehicleError::BadParameter { key: "speed".into(), value: init.speed, expected: "a finite speed >= 0".into() });
+        }
+        let m = &params.mass;
+        let rim = tire.rim_share();
+        let b_s = m.wheelbase - m.cg_to_front_axle;
+        let mut corners = [Corner { design: Vec3::zeros(), mass: 0.0, spin_inertia: 0.0, spring_preload: 0.0, pressure: 0.0 }; 4];
+        let mut wheel_load = [0.0; 4];
+        for (i, c) in corners.iter_mut().enumerate() {
+            let axle = params.axle(i);
+            let side = VehicleParams::side(i);
+            let (x, sprung_share) = if i < 2 { (m.cg_to_front_axle, b_s / m.wheelbase) } else { (-b_s, m.cg_to_front_axle / m.wheelbase) };
+            let sprung_load = 0.5 * m.mass * GRAVITY * sprung_share;
+            let preload = spring_preload(axle, sprung_load).ok_or_else(|| VehicleError::BadParameter {
+                key: format!("{}.spring_force_n", if i < 2 { "front" } else { "rear" }),
+                value: sprung_load,
+                expected: "a spring table that reaches the static corner load".into(),
+            })?;
+            *c = Corner {
+                design: Vec3::new(x, side * 0.5 * axle.track, axle.wheel_centre_height - m.cg_height),
+                mass: axle.unsprung_mass + rim.mass,
+                spin_inertia: axle.spin_inertia + rim.i_polar,
+                spring_preload: preload,
+                pressure: axle.tire_pressure,
+            };
+            wheel_load[i] = sprung_load + c.mass * GRAVITY;
+        }
+        let n_tire = <T::State as OdeState>::LEN;
+        let mut v = Self {
+            params,
+            tire,
+            corners,
+            state: ChassisState {
+                p_E: Vec3::new(init.position[0], init.position[1], 0.0),
+                q_EB: UnitQuaternion::from_euler_angles(0.0, 0.0, init.yaw),
+                v_B: Vec3::new(init.speed, 0.0, 0.0),
+                w_B: Vec3::zeros(),
+                travel: [0.0; 4],
+                travel_rate: [0.0; 4],
+                spin: [0.0; 4],
+                brake_pressure: [0.0; 4],
+                compliance_force: [Vec3::zeros(); 4],
+            },
+            tire_state: [T::State::default(); 4],
+            gearbox: Gearbox { gear: 0, last_shift: f64::NEG_INFINITY },
+            time: 0.0,
+            steering_wheel: 0.0,
+            steering_rate: 0.0,
+            controls: Controls::default(),
+            sample: Evaluation::default(),
+            sample_state: ChassisState {
+                p_E: Vec3::zeros(),
+                q_EB: UnitQuaternion::identity(),
+                v_B: Vec3::zeros(),
+                w_B: Vec3::zeros(),
+                travel: [0.0; 4],
+                travel_rate: [0.0; 4],
+                spin: [0.0; 4],
+                brake_pressure: [0.0; 4],
+                compliance_force: [Vec3::zeros(); 4],
+            },
+            sample_time: 0.0,
+            yaw_turns: 0.0,
+            last_yaw: init.yaw,
+            lifted: [false; 4],
+            warnings: Vec::new(),
+            scratch: vec![0.0; 2 * n_tire],
+        };
+        v.gearbox = Gearbox::for_speed(&v.params.driveline, init.speed, 0.2);
+        v.settle(init, planes, &wheel_load)?;
+        let eval = v.evaluate(planes, 1e-3);
+        v.sample = eval;
+        v.sample_state = v.state;
+        Ok(v)
+    }
+
+    /// Place the body so every tire carries its static load with zero travel, and spin
+    /// each wheel at its free-rolling speed.
+    fn settle(&mut self, init: InitialConditions, planes: &[EffectivePlane; 4], wheel_load: &[f64; 4]) -> Result<(), VehicleError> {
+        let heading = Vec3::new(init.yaw.cos(), init.yaw.sin(), 0.0);
+        let r_yaw = Rot3::from_euler_angles(0.0, 0.0, init.yaw);
+        let mut height = [0.0; 4];
+        for i in 0..4 {
+            let plane = planes[i];
+            let r_EC = r_yaw * Rot3::from_euler_angles(self.kin(i, 0.0).camber_rotation, 0.0, 0.0);
+            let input_at = |h: f64, omega: f64| TireInput {
+                p_EC_E: plane.p_ER_E + plane.n_R_E.into_inner() * h,
+                v_EC_E: heading * init.speed,
+                r_EC,
+                w_EC_E: Vec3::zeros(),
+                omega_rim: omega,
+                plane,
+                pressure: self.corners[i].pressure,
+            };
+            let mut omega = 0.0;
+            let mut h = 0.0;
+            for _ in 0..4 {
+                let fz = |h: f64| {
+                    let input = input_at(h, omega);
+                    let state = self.tire.initial_state(&input);
+                    self.tire.evaluate(&state, &input).1.contact.fz
+                };
+                let (mut lo, mut hi) = (0.05, 1.5);
+                if fz(lo) < wheel_load[i] {
+                    return Err(VehicleError::NoEquilibrium(format!("tire {} cannot carry {:.0} N", WHEELS[i], wheel_load[i])));
+                }
+                for _ in 0..60 {
+                    let mid = 0.5 * (lo + hi);
+                    if fz(mid) > wheel_load[i] { lo = mid } else { hi = mid }
+                }
+                h = 0.5 * (lo + hi);
+                let input = input_at(h, omega);
+                let out = self.tire.evaluate(&self.tire.initial_state(&input), &input).1;
+                omega = if out.contact.re > 0.0 { init.speed / out.contact.re } else { init.speed / h };
+            }
+            height[i] = plane.p_ER_E.z + h;
+            self.state.spin[i] = omega;
+        }
+        let m = &self.params.mass;
+        let (zf, zr) = (self.corners[0].design.z, self.corners[2].design.z);
+        let hf = 0.5 * (height[0] + height[1]);
+        let hr = 0.5 * (height[2] + height[3]);
+        let pitch = ((hr - hf - (zr - zf)) / m.wheelbase).asin();
+        let z = hf + m.cg_to_front_axle * pitch.sin() - zf * pitch.cos();
+        self.state.q_EB = UnitQuaternion::from_euler_angles(0.0, pitch, init.yaw);
+        self.state.p_E.z = z;
+        self.state.v_B = self.state.q_EB.inverse_transform_vector(&(heading * init.speed));
+        for i in 0..4 {
+            let input = self.tire_input(i, &self.state, planes[i], [0.0; 2]);
+            self.tire_state[i] = self.tire.initial_state(&input);
+        }
+        Ok(())
+    }
+
+    fn kin(&self, i: usize, s: f64) -> crate::suspension::CornerKinematics {
+        kinematics(self.params.axle(i), VehicleParams::side(i), self.corners[i].design, s)
+    }
+
+    /// Steer angle (about body z) and camber rotation (about body x) of every wheel,
+    /// the rack travel and the steer rates, from the state and the steering wheel.
+    fn wheel_angles(&self, st: &ChassisState) -> ([f64; 4], [f64; 4], f64, [f64; 2]) {
+        let p = &self.params;
+        let trail = p.steering.mechanical_trail;
+        let m_kingpin: f64 = (0..2).map(|i| st.compliance_force[i].z - trail * st.compliance_force[i].y).sum();
+        let (front, rack) = road_wheel_angles(&p.steering, self.steering_wheel, m_kingpin);
+        let gain = wheel_rate_gain(&p.steering, rack);
+        let mut steer = [0.0; 4];
+        let mut camber = [0.0; 4];
+        for i in 0..4 {
+            let c = &p.axle(i).compliance;
+            let kin = self.kin(i, st.travel[i]);
+            let f = st.compliance_force[i];
+            let side = VehicleParams::side(i);
+            let rack_steer = if i < 2 { front[i] } else { 0.0 };
+            steer[i] = rack_steer + kin.toe_steer + c.steer_per_lateral * f.y + side * c.toe_in_per_braking * f.x;
+            camber[i] = kin.camber_rotation + c.camber_per_lateral * f.y;
+        }
+        (steer, camber, rack, [gain[0] * self.steering_rate, gain[1] * self.steering_rate])
+    }
+
+    fn tire_input(&self, i: usize, st: &ChassisState, plane: EffectivePlane, steer_rate: [f64; 2]) -> TireInput {
+        let (steer, camber, _, _) = self.wheel_angles(st);
+        let kin = self.kin(i, st.travel[i]);
+        let r_EB = st.q_EB.to_rotation_matrix();
+        let r_BC = Rot3::from_axis_angle(&Vec3::z_axis(), steer[i]) * Rot3::from_axis_angle(&Vec3::x_axis(), camber[i]);
+        let v_B = st.v_B + st.w_B.cross(&kin.r) + kin.dr_ds * st.travel_rate[i];
+        let dsteer = if i < 2 { steer_rate[i] } else { 0.0 };
+        let w_B = st.w_B + kin.drot_ds * st.travel_rate[i] + Vec3::z() * dsteer;
+        TireInput {
+            p_EC_E: st.p_E + r_EB * kin.r,
+            v_EC_E: r_EB * v_B,
+            r_EC: r_EB * r_BC,
+            w_EC_E: r_EB * w_B,
+            omega_rim: st.spin[i],
+            plane,
+            pressure: self.corners[i].pressure,
+        }
+    }
+
+    /// One evaluation of all forces and accelerations at the current state.
+    fn evaluate(&mut self, planes: &[EffectivePlane; 4], h: f64) -> Evaluation {
+        let st = self.state;
+        let p = &self.params;
+        let (steer, camber, rack, steer_rate) = self.wheel_angles(&st);
+        let r_EB = st.q_EB.to_rotation_matrix();
+        let r_BE = r_EB.inverse();
+        let g_B = r_BE * Vec3::new(0.0, 0.0, -GRAVITY);
+        let braking = self.controls.brake_pressure.iter().any(|&b| b > 1e4);
+        let (engine_speed, t_drive) = drive_torque(&p.driveline, self.gearbox.gear, self.controls.throttle, braking, 0.5 * (st.spin[0] + st.spin[1]));
+        let mut ev = Evaluation { steer, camber_rotation: camber, engine_speed, rack, ..Default::default() };
+        let mut mass = SMatrix::<f64, 10, 10>::zeros();
+        let mut rhs = SVector::<f64, 10>::zeros();
+        let ms = p.mass.mass;
+        let inertia = SMatrix::<f64, 3, 3>::new(p.mass.ixx, 0.0, -p.mass.ixz, 0.0, p.mass.iyy, 0.0, -p.mass.ixz, 0.0, p.mass.izz);
+        let wv = st.w_B.cross(&st.v_B);
+        let mut force = ms * g_B;
+        let mut moment = -st.w_B.cross(&(inertia * st.w_B));
+        if p.aero.enabled {
+            force.x -= 0.5 * p.aero.air_density * p.aero.drag_area * st.v_B.x.abs() * st.v_B.x;
+        }
+        let mut m_total = ms;
+        let mut rot = inertia;
+        let mut coupling = SMatrix::<f64, 3, 3>::zeros();
+        let (arb_f, arb_r) = (anti_roll_bar(&p.front, st.travel[0], st.travel[1]), anti_roll_bar(&p.rear, st.travel[2], st.travel[3]));
+        let arb = [arb_f.0, arb_f.1, arb_r.0, arb_r.1];
+        for i in 0..4 {
+            let c = self.corners[i];
+            let kin = self.kin(i, st.travel[i]);
+            let input = self.tire_input(i, &st, planes[i], steer_rate);
+            let (rate, out) = self.tire.evaluate(&self.tire_state[i], &input);
+            rate.pack(&mut self.scratch[..<T::State as OdeState>::LEN]);
+            let spin_axis = input.r_EC * Vec3::y();
+            let t_tire = out.m_hub_E.dot(&spin_axis);
+            // Spin stiffness ∂T/∂ω by a one-sided difference (for the implicit spin update).
+            let d_omega = 1e-3 * st.spin[i].abs().max(1.0);
+            let perturbed = TireInput { omega_rim: st.spin[i] + d_omega, ..input };
+            let t_perturbed = self.tire.evaluate(&self.tire_state[i], &perturbed).1.m_hub_E.dot(&spin_axis);
+            let stiffness = ((t_perturbed - t_tire) / d_omega).min(0.0);
+            let i_eff = c.spin_inertia - h * stiffness;
+            let t_d = if i < 2 { t_drive } else { 0.0 };
+            let gain = if i < 2 { p.brakes.front_gain } else { p.brakes.rear_gain };
+            let t_b = brake_torque(gain * st.brake_pressure[i], t_tire + t_d, st.spin[i], i_eff, h);
+            ev.spin_accel[i] = (t_tire + t_d + t_b) / i_eff;
+            ev.drive[i] = t_d;
+            ev.brake[i] = t_b;
+            ev.tire[i] = out;
+            // Kane's equations: hub wrench on the unsprung point mass and the carrier.
+            let f_B = r_BE * out.f_hub_E;
+            let spin_axis_B = r_BE * spin_axis;
+            let m_B = r_BE * out.m_hub_E - (t_tire + t_b + t_d) * spin_axis_B;
+            let (r, e) = (kin.r, kin.dr_ds);
+            let ci = st.w_B.cross(&st.w_B.cross(&r)) + 2.0 * st.w_B.cross(&(e * st.travel_rate[i]));
+            let mi = c.mass;
+            m_total += mi;
+            coupling += mi * skew(&r);
+            rot -= mi * skew(&r) * skew(&r);
+            force += f_B + mi * g_B - mi * ci;
+            moment += r.cross(&(f_B + mi * g_B)) + m_B - mi * r.cross(&(wv + ci));
+            let re = r.cross(&e);
+            for k in 0..3 {
+                mass[(k, 6 + i)] = mi * e[k];
+                mass[(6 + i, k)] = mi * e[k];
+                mass[(3 + k, 6 + i)] = mi * re[k];
+                mass[(6 + i, 3 + k)] = mi * re[k];
+            }
+            mass[(6 + i, 6 + i)] = mi * e.dot(&e);
+            let axle = p.axle(i);
+            let q_susp = elastic_force(axle, c.spring_preload, st.travel[i], st.travel_rate[i]) + arb[i];
+            rhs[6 + i] = (f_B + mi * g_B).dot(&e) + m_B.dot(&kin.drot_ds) + q_susp - mi * e.dot(&(wv + ci));
+        }
+        force -= m_total * wv;
+        for r in 0..3 {
+            for k in 0..3 {
+                mass[(r, k)] = if r == k { m_total } else { 0.0 };
+                mass[(r, 3 + k)] = -coupling[(r, k)];
+                mass[(3 + r, k)] = coupling[(r, k)];
+                mass[(3 + r, 3 + k)] = rot[(r, k)];
+            }
+            rhs[r] = force[r];
+            rhs[3 + r] = moment[r];
+        }
+        let accel = match mass.cholesky() {
+            Some(ch) => ch.solve(&rhs),
+            None => SVector::<f64, 10>::from_element(f64::NAN),
+        };
+        ev.body_accel = Vec3::new(accel[0], accel[1], accel[2]);
+        ev.body_ang_accel = Vec3::new(accel[3], accel[4], accel[5]);
+        ev.travel_accel = [accel[6], accel[7], accel[8], accel[9]];
+        ev
+    }
+
+    /// Advance by `h` [s] with `controls` held, each wheel on its effective plane
+    /// `planes` (FL, FR, RL, RR; e.g. from the enveloping model at [`Self::wheel_centres`]).
+    ///
+    /// After the step, [`Self::sample`] reports the evaluation made at the start of the
+    /// step, at [`Self::sample_time`] (outputs y_n = g(x_n, u_n)).
+    pub fn step(&mut self, h: f64, controls: &Controls, planes: &[EffectivePlane; 4]) -> Result<(), VehicleError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(VehicleError::BadParameter { key: "step_s".into(), value: h, expected: "a finite step > 0".into() });
+        }
+        let sw = controls.steering_wheel_angle;
+        self.steering_rate = if self.time > 0.0 { (sw - self.steering_wheel) / h } else { 0.0 };
+        self.steering_wheel = if sw.is_finite() { sw } else { 0.0 };
+        self.controls = *controls;
+        self.controls.throttle = if controls.throttle.is_finite() { controls.throttle.clamp(0.0, 1.0) } else { 0.0 };
+        let ev = self.evaluate(planes, h);
+        self.sample = ev;
+        self.sample_state = self.state;
+        self.sample_time = self.time;
+        let st = &mut self.state;
+        // Symplectic Euler: velocities first, positions with the new velocities.
+        st.v_B += h * ev.body_accel;
+        st.w_B += h * ev.body_ang_accel;
+        for i in 0..4 {
+            st.travel_rate[i] += h * ev.travel_accel[i];
+            st.travel[i] += h * st.travel_rate[i];
+            st.spin[i] += h * ev.spin_accel[i];
+        }
+        st.p_E += h * (st.q_EB * st.v_B);
+        st.q_EB = UnitQuaternion::new_normalize((st.q_EB * UnitQuaternion::from_scaled_axis(h * st.w_B)).into_inner());
+        let p = &self.params;
+        for i in 0..4 {
+            let target = if controls.brake_pressure[i].is_finite() { controls.brake_pressure[i].clamp(0.0, p.brakes.max_pressure) } else { 0.0 };
+            st.brake_pressure[i] = lag_update(st.brake_pressure[i], target, p.brakes.lag, h);
+            let c = ev.tire[i].contact;
+            let tau = p.axle(i).compliance.lag;
+            let f = &mut st.compliance_force[i];
+            *f = Vec3::new(lag_update(f.x, c.fx, tau, h), lag_update(f.y, c.fy, tau, h), lag_update(f.z, c.mz, tau, h));
+        }
+        // Tire states: explicit Euler with the rates of the same evaluation.
+        let n = <T::State as OdeState>::LEN;
+        if n > 0 {
+            for i in 0..4 {
+                let input = self.tire_input(i, &self.sample_state, planes[i], [0.0; 2]);
+                let rate = self.tire.evaluate(&self.tire_state[i], &input).0;
+                let (x, dx) = self.scratch.split_at_mut(n);
+                self.tire_state[i].pack(x);
+                rate.pack(dx);
+                for k in 0..n {
+                    x[k] += h * dx[k];
+                }
+                self.tire_state[i] = T::State::unpack(x);
+            }
+        }
+        self.time += h;
+        let speed = self.measurements().speed;
+        let braking = controls.brake_pressure.iter().any(|&b| b > 1e4);
+        self.gearbox.update(&self.params.driveline, self.time, speed, self.controls.throttle, braking);
+        for i in 0..4 {
+            let off = ev.tire[i].contact.fz <= 0.0;
+            if off && !self.lifted[i] {
+                self.warnings.push(format!("wheel {} left the ground at t = {:.3} s", WHEELS[i], self.sample_time));
+            }
+            self.lifted[i] = off;
+        }
+        let yaw = self.state.q_EB.euler_angles().2;
+        let jump = yaw - self.last_yaw;
+        if jump > std::f64::consts::PI {
+            self.yaw_turns -= 1.0;
+        } else if jump < -std::f64::consts::PI {
+            self.yaw_turns += 1.0;
+        }
+        self.last_yaw = yaw;
+        self.check_finite()
+    }
+
+    fn check_finite(&self) -> Result<(), VehicleError> {
+        let st = &self.state;
+        let ok = st.p_E.iter().chain(st.v_B.iter()).chain(st.w_B.iter()).all(|v| v.is_finite())
+            && st.q_EB.coords.iter().all(|v| v.is_finite())
+            && st.travel.iter().chain(&st.travel_rate).chain(&st.spin).all(|v| v.is_finite());
+        if ok {
+            Ok(())
+        } else {
+            Err(VehicleError::NonFinite { time_s: self.time, what: "chassis state".into() })
+        }
+    }
+
+    /// Simulated time of the state [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Time of the values [`Self::sample`] reports [s].
+    pub fn sample_time(&self) -> f64 {
+        self.sample_time
+    }
+
+    /// The chassis state.
+    pub fn state(&self) -> &ChassisState {
+        &self.state
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &VehicleParams {
+        &self.params
+    }
+
+    /// The tire model.
+    pub fn tire(&self) -> &T {
+        &self.tire
+    }
+
+    /// Tire outputs of the last evaluation, FL, FR, RL, RR.
+    pub fn tire_outputs(&self) -> [TireOutput; 4] {
+        self.sample.tire
+    }
+
+    /// Engaged gear (1 = first).
+    pub fn gear(&self) -> usize {
+        self.gearbox.gear + 1
+    }
+
+    /// Warnings collected during the run (wheel lift-off, …).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// Wheel-centre positions in E [m], FL, FR, RL, RR (where the road planes are needed).
+    pub fn wheel_centres(&self) -> [Vec3; 4] {
+        let st = &self.state;
+        let r = st.q_EB.to_rotation_matrix();
+        std::array::from_fn(|i| st.p_E + r * self.kin(i, st.travel[i]).r)
+    }
+
+    /// Total vehicle mass including the tires' rim share [kg].
+    pub fn total_mass(&self) -> f64 {
+        self.params.mass.mass + self.corners.iter().map(|c| c.mass).sum::<f64>()
+    }
+
+    /// Horizontal distance from the front axle to the whole-vehicle CG [m].
+    pub fn total_cg_to_front_axle(&self) -> f64 {
+        let m = &self.params.mass;
+        let front: f64 = self.corners[..2].iter().map(|c| c.mass).sum();
+        let rear: f64 = self.corners[2..].iter().map(|c| c.mass).sum();
+        (m.mass * m.cg_to_front_axle + rear * m.wheelbase) / (m.mass + front + rear)
+    }
+
+    /// Measurements for drivers and controllers (current state).
+    pub fn measurements(&self) -> Measurements {
+        let st = &self.state;
+        let (_, _, yaw_wrapped) = st.q_EB.euler_angles();
+        let v_E = st.q_EB * st.v_B;
+        let a_E = st.q_EB * (self.sample.body_accel + self.sample_state.w_B.cross(&self.sample_state.v_B));
+        let (c, s) = (yaw_wrapped.cos(), yaw_wrapped.sin());
+        Measurements {
+            time: self.time,
+            position: [st.p_E.x, st.p_E.y],
+            yaw: yaw_wrapped + std::f64::consts::TAU * self.yaw_turns,
+            speed: c * v_E.x + s * v_E.y,
+            lateral_speed: -s * v_E.x + c * v_E.y,
+            yaw_rate: (st.q_EB * st.w_B).z,
+            longitudinal_acceleration: c * a_E.x + s * a_E.y,
+            lateral_acceleration: -s * a_E.x + c * a_E.y,
+            wheel_spin: st.spin,
+        }
+    }
+
+    /// Recorded channels (name, unit), in the order of [`Self::sample`].
+    pub fn channels(&self) -> Vec<Channel> {
+        let mut ch: Vec<Channel> = [
+            ("x", "m"), ("y", "m"), ("z", "m"),
+            ("vx", "m/s"), ("vy", "m/s"), ("vz", "m/s"),
+            ("ax", "m/s^2"), ("ay", "m/s^2"), ("az", "m/s^2"),
+            ("roll", "rad"), ("pitch", "rad"), ("yaw", "rad"),
+            ("roll_rate", "rad/s"), ("pitch_rate", "rad/s"), ("yaw_rate", "rad/s"),
+            ("steering_wheel_angle", "rad"), ("rack_travel", "m"),
+            ("throttle", "-"), ("gear", "-"), ("engine_speed", "rad/s"),
+        ]
+        .iter()
+        .map(|&(n, u)| Channel::new(n, u))
+        .collect();
+        let per_wheel: [(&str, &'static str); 14] = [
+            ("road_wheel_angle", "rad"), ("camber_rotation", "rad"),
+            ("fx", "N"), ("fy", "N"), ("fz", "N"), ("mx", "N m"), ("my", "N m"), ("mz", "N m"),
+            ("slip_ratio", "-"), ("slip_angle", "rad"), ("wheel_speed", "rad/s"),
+            ("brake_pressure", "Pa"), ("brake_torque", "N m"), ("travel", "m"),
+        ];
+        for (name, unit) in per_wheel {
+            for w in WHEELS {
+                ch.push(Channel::new(format!("{name}_{w}"), unit));
+            }
+        }
+        ch
+    }
+
+    /// Write the channel values at [`Self::sample_time`] into `out` (same order as
+    /// [`Self::channels`]; `out` must be at least that long).
+    pub fn sample(&self, out: &mut [f64]) {
+        let st = &self.sample_state;
+        let ev = &self.sample;
+        let (roll, pitch, yaw) = st.q_EB.euler_angles();
+        let v_E = st.q_EB * st.v_B;
+        let a_E = st.q_EB * (ev.body_accel + st.w_B.cross(&st.v_B));
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let head = |v: &Vec3| [c * v.x + s * v.y, -s * v.x + c * v.y, v.z];
+        let (vh, ah) = (head(&v_E), head(&a_E));
+        let mut k = 0;
+        let mut put = |v: f64| {
+            out[k] = v;
+            k += 1;
+        };
+        for v in [st.p_E.x, st.p_E.y, st.p_E.z, vh[0], vh[1], vh[2], ah[0], ah[1], ah[2], roll, pitch] {
+            put(v);
+        }
+        put(yaw + std::f64::consts::TAU * self.yaw_turns);
+        for v in [st.w_B.x, st.w_B.y, st.w_B.z, self.steering_wheel, ev.rack, self.controls.throttle, (self.gearbox.gear + 1) as f64, ev.engine_speed] {
+            put(v);
+        }
+        let per_wheel: [&dyn Fn(usize) -> f64; 14] = [
+            &|i| ev.steer[i], &|i| ev.camber_rotation[i],
+            &|i| ev.tire[i].contact.fx, &|i| ev.tire[i].contact.fy, &|i| ev.tire[i].contact.fz,
+            &|i| ev.tire[i].contact.mx, &|i| ev.tire[i].contact.my, &|i| ev.tire[i].contact.mz,
+            &|i| ev.tire[i].contact.kappa, &|i| ev.tire[i].contact.alpha, &|i| st.spin[i],
+            &|i| st.brake_pressure[i], &|i| ev.brake[i], &|i| st.travel[i],
+        ];
+        for f in per_wheel {
+            for i in 0..4 {
+                put(f(i));
+            }
+        }
+    }
+}
