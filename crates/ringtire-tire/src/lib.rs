@@ -4,6 +4,13 @@
 #![warn(missing_docs)]
 
 pub mod envelope;
+mod error;
+mod geometry;
+pub mod models;
+pub mod ring;
 pub mod tire;
 
+pub use error::TireError;
+pub use models::{MfRelaxed, MfSteady};
+pub use ring::{RigidRing, RingOverrides, RingParams};
 pub use tire::{ContactOutput, EffectivePlane, MassProperties, Tire, TireInput, TireOutput};

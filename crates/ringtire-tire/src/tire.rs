@@ -5,6 +5,8 @@
 //! x forward in the wheel plane, y along the spin axis to the left, z up when upright;
 //! it steers and cambers with the knuckle but does not spin), `P` the contact point
 //! (ISO-W). A vector `v_EC_E` is the velocity of C in E, expressed in E.
+// Frame-tagged names (`p_EC_E`: point C in E, expressed in E) carry the frames.
+#![allow(non_snake_case)]
 
 use nalgebra::Unit;
 use ringtire_core::{OdeState, Rot3, Vec3};
@@ -102,8 +104,8 @@ pub struct TireOutput {
     pub m_hub_E: Vec3,
     /// Contact-point quantities (ISO-W).
     pub contact: ContactOutput,
-    /// Belt deflection relative to the rim: x, z, y [m], then camber, rotation, yaw [rad]
-    /// (zero for models without a belt).
+    /// Belt deflection relative to the rim in the carrier frame C: x, y, z [m], then
+    /// camber, wind-up, yaw [rad] (zero for models without a belt).
     pub belt_deflection: [f64; 6],
     /// Contact-body deflection relative to the belt's contact point: x, y [m], ψ [rad].
     pub contact_deflection: [f64; 3],
