@@ -160,7 +160,7 @@ fn compare(file: &Path, seed: u64, scale: usize, dir: &Path) -> Vec<String> {
 
 fn report(mut failures: Vec<String>) {
     let n = failures.len();
-    failures.truncate(30);
+    failures.truncate(3000);
     assert!(
         n == 0,
         "{n} mismatches, first ones:\n{}",
@@ -194,7 +194,7 @@ fn heights_match_pycrg_on_every_file() {
 /// Option and modifier blocks inserted into copies of the samples: every border mode,
 /// offsets, smoothing zones, closed-track continuation, raw data (empty MODS, NaNs kept),
 /// scaling, NaN treatment, and repositioning by reference point and by offsets.
-const VARIANTS: [&str; 12] = [
+const VARIANTS: [&str; 15] = [
     "$ROAD_CRG_OPTS\nBORDER_MODE_U = 0\nBORDER_MODE_V = 0\n$\n",
     "$ROAD_CRG_OPTS\nBORDER_MODE_U = 1\nBORDER_MODE_V = 1\nBORDER_OFFSET_U = 0.05\nBORDER_OFFSET_V = -0.02\n$\n",
     "$ROAD_CRG_OPTS\nBORDER_MODE_U = 2\nBORDER_MODE_V = 2\nBORDER_OFFSET_U = 0.05\nBORDER_OFFSET_V = -0.02\n$\n",
@@ -207,6 +207,9 @@ const VARIANTS: [&str; 12] = [
     "$ROAD_CRG_MODS\nREFPOINT_U_FRACTION = 0.5\nREFPOINT_U_OFFSET = 0.3\nREFPOINT_V = 0.3\nREFPOINT_X = 100.0\nREFPOINT_Y = -50.0\nREFPOINT_Z = 2.0\nREFPOINT_PHI = 1.0\n$\n",
     "$ROAD_CRG_MODS\nREFLINE_OFFSET_X = 5.0\nREFLINE_OFFSET_Y = -3.0\nREFLINE_OFFSET_Z = 0.4\nREFLINE_OFFSET_PHI = 0.3\nREFLINE_ROTCENTER_X = 2.0\nREFLINE_ROTCENTER_Y = 1.0\n$\n",
     "$ROAD_CRG_MODS\nGRID_NAN_MODE = 1\nGRID_NAN_OFFSET = 0.1\n$\n",
+    "$ROAD_CRG_MODS\nREFPOINT_U_FRACTION = 0.0\nREFPOINT_U_OFFSET = 0.02\nREFPOINT_V_FRACTION = 0.25\nREFPOINT_PHI = -0.5\n$\n",
+    "$ROAD_CRG_MODS\nREFPOINT_U_FRACTION = 1.0\nREFPOINT_U_OFFSET = -0.01\nREFPOINT_X = 1.0\n$\n",
+    "$ROAD_CRG_MODS\nSCALE_BANKING = 3.0\nGRID_NAN_MODE = 2\nGRID_NAN_OFFSET = 0.05\n$\n",
 ];
 
 /// A copy of `file` with `block` inserted before its `$KD_Definition` line.
@@ -241,6 +244,31 @@ fn options_and_modifiers_match_pycrg() {
             let out = dir.join(format!("v{j}_{name}"));
             variant(&data_dir().join(name), block, &out);
             failures.extend(compare(&out, (100 * i + j) as u64, 4, &dir));
+        }
+    }
+    report(failures);
+}
+
+#[test]
+fn all_four_formats_match_pycrg() {
+    let dir = temp_dir("formats");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pycrg_write.py");
+    let status = Command::new("python3")
+        .arg(&script)
+        .arg(&dir)
+        .status()
+        .unwrap_or_else(|e| {
+            panic!("cannot run python3 ({e}); the OpenCRG oracle needs python3 with pycrg==2.2.0")
+        });
+    assert!(
+        status.success(),
+        "the pycrg writer failed; install it with `pip install pycrg==2.2.0 numpy`"
+    );
+    let mut failures = Vec::new();
+    for (k, stem) in ["synthetic", "explicit_v"].iter().enumerate() {
+        for (j, fmt) in ["KRBI", "KDBI", "LRFI", "LDFI"].iter().enumerate() {
+            let file = dir.join(format!("{stem}_{fmt}.crg"));
+            failures.extend(compare(&file, (1000 + 10 * k + j) as u64, 2, &dir));
         }
     }
     report(failures);

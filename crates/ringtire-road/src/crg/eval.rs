@@ -484,8 +484,11 @@ impl CrgRoad {
             *u = self.u_last + dx * c + dy * s;
             *v = dy * c - dx * s;
         };
+        // The C library tests option #1 (`dCrgRefLineCloseTrack` used as an option id),
+        // which is BORDER_MODE_U, for the value 1: the closed-track correction applies
+        // when BORDER_MODE_U = 1, whatever REFLINE_CONTINUATION says. Kept for identity.
         match self.closed {
-            Some((lo, hi)) if self.opts().close_track => {
+            Some((lo, hi)) if self.opts().border_mode_u == EX_ZERO => {
                 if u > hi {
                     from_first(&mut u, &mut v);
                 } else if u < lo {

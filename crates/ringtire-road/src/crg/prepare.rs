@@ -67,7 +67,14 @@ pub(super) fn build(mut raw: RawCrg) -> CrgRoad {
         };
         handle_nans(&mut raw.z, mode, offset);
     }
-    let (x, y, x_last, y_last) = reference_line(&raw, nu, x_last_def, y_last_def);
+    // The C library prepares once at load and again after the modifiers; its second
+    // forward integration starts where the first one put the first point.
+    let start = if raw.phi.is_some() && !(raw.x_last.is_some() && raw.y_last.is_some()) {
+        (0.0, 0.0)
+    } else {
+        (raw.x_first, raw.y_first)
+    };
+    let (x, y, x_last, y_last) = reference_line(&raw, nu, x_last_def, y_last_def, start);
     let (ref_z, ref_z_first, ref_z_last) = reference_z(&raw, nu, z_last);
     let z: Vec<f32> = raw.z.iter().flatten().copied().collect();
     let mut road = CrgRoad {
@@ -186,6 +193,7 @@ fn reference_line(
     nu: usize,
     x_end: Option<f64>,
     y_end: Option<f64>,
+    start: (f64, f64),
 ) -> (Vec<f64>, Vec<f64>, f64, f64) {
     let du = raw.du;
     let mut x = vec![0.0; nu];
@@ -223,8 +231,10 @@ fn reference_line(
                 }
                 (x, y, xe, ye)
             } else {
-                // As in the C loader, this integration starts at (0, 0), not at
-                // REFERENCE_LINE_START_X/Y (its buffer is zero-initialised).
+                // As in the C loader, this integration starts at `start`: (0, 0) at load
+                // (its buffer is zero-initialised), not REFERENCE_LINE_START_X/Y.
+                x[0] = start.0;
+                y[0] = start.1;
                 for i in 0..nu - 1 {
                     x[i + 1] = x[i] + du * phi[i + 1].cos();
                     y[i + 1] = y[i] + du * phi[i + 1].sin();
@@ -449,7 +459,8 @@ impl CrgRoad {
         } else if index + n >= size {
             self.phi_last
         } else {
-            self.phi.as_ref().map_or(self.phi_last, |p| p[index])
+            // the heading of the segment that starts at `index` (pycrg 2.2.0's library)
+            self.phi.as_ref().map_or(self.phi_last, |p| p[index + 1])
         }
     }
 
