@@ -241,13 +241,7 @@ impl MagicFormula {
         let (a, b) = patch::half_length_width(c, version, s.fz_u, dpi);
         let stiffness = carcass::stiffness(c, self.dfz(s.fz), dpi);
         let (sigma_x, sigma_y) = carcass::relaxation(
-            c,
-            version,
-            s.fz,
-            s.gamma,
-            &stiffness,
-            forces.kxk,
-            forces.kya,
+            c, version, s.fz, s.gamma, &stiffness, forces.kxk, forces.kya,
         );
         MfOutput {
             forces,

@@ -129,7 +129,7 @@ pub(crate) fn load(
 }
 
 /// Loaded radius and deflection (Rl, ρ) [m] at load `fz` (MFeval `calculateRhoRl`).
-/// MF 6.2 solves the load law by the secant method to 1e-9·FNOMIN.
+/// MF 6.2 solves the load law by MFeval's secant iteration.
 pub(crate) fn loaded_radius(
     c: &Coefficients,
     version: MfVersion,
@@ -140,47 +140,72 @@ pub(crate) fn loaded_radius(
 ) -> (f64, f64) {
     match version {
         MfVersion::Mf62 => {
+            // MFeval's secant variant (`solve_secant`) on the 6.2 law without bottoming:
+            // start at 0.95 R0 and R0, keep the better of the last two points, stop at
+            // |ΔFz| ≤ 1e-6·FNOMIN or after 18 steps. The law can have several roots at large
+            // |Fx|, |Fy| (Q_FCY2 < 0); this picks MFeval's.
             let R0 = c.dimension.unloaded_radius;
-            let tol = c.vertical.fnomin * 1e-9;
-            let f = |rl: f64| load(c, version, st, dpi, rl, r_omega) - fz;
+            let tol = c.vertical.fnomin * 1e-6;
+            let f = |rl: f64| fz62(c, st, dpi, rl, r_omega).0 - fz;
             let (mut x0, mut x1) = (0.95 * R0, R0);
             let (mut y0, mut y1) = (f(x0), f(x1));
-            for _ in 0..60 {
-                if y1 == y0 {
+            let mut x = x1;
+            let mut converged = false;
+            for _ in 3..=20 {
+                x = x1 - (x1 - x0) / (y1 - y0) * y1;
+                let y = f(x);
+                if y.abs() <= tol {
+                    converged = true;
                     break;
                 }
-                let x = x1 - (x1 - x0) / (y1 - y0) * y1;
-                let y = f(x);
-                x0 = x1;
-                y0 = y1;
+                if y1.abs() < y0.abs() {
+                    x0 = x1;
+                    y0 = y1;
+                }
                 x1 = x;
                 y1 = y;
-                if y.abs() <= tol {
-                    break;
-                }
             }
-            let rho = if x1 < r_omega {
-                fz62(c, st, dpi, x1, r_omega).1
-            } else {
-                1e-12
-            };
-            (x1, rho)
+            if !converged
+                || !x.is_finite()
+                || x <= 0.0
+                || x < c.dimension.rim_radius + c.vertical.bottom_offst
+            {
+                // DEVIATION: where MFeval's secant fails (it returns ±Inf, e.g. at loads far
+                // below FZMIN) or the tyre bottoms, bisect the physical law with bottoming.
+                let rl = bisect_load(c, version, st, dpi, fz, r_omega);
+                return (rl, (r_omega - rl).max(1e-12));
+            }
+            (x, fz62(c, st, dpi, x, r_omega).1)
         }
         _ => {
             let rho = deflection61(c, st, dpi, fz);
             let rl = (r_omega - rho).max(0.0);
             if rl < c.dimension.rim_radius + c.vertical.bottom_offst {
-                // Bottomed: solve the sum of the tyre law and the bottoming spring.
-                let f = |rl: f64| load(c, version, st, dpi, rl, r_omega) - fz;
-                let (mut lo, mut hi) = (0.0, r_omega);
-                for _ in 0..200 {
-                    let mid = 0.5 * (lo + hi);
-                    if f(mid) > 0.0 { lo = mid } else { hi = mid }
-                }
-                let rl = 0.5 * (lo + hi);
+                let rl = bisect_load(c, version, st, dpi, fz, r_omega);
                 return (rl, r_omega - rl);
             }
             (rl, rho)
         }
     }
+}
+
+/// The loaded radius where [`load`] (with bottoming) equals `fz`, by bisection on [0, R_Ω].
+fn bisect_load(
+    c: &Coefficients,
+    version: MfVersion,
+    st: &VerticalState,
+    dpi: f64,
+    fz: f64,
+    r_omega: f64,
+) -> f64 {
+    let (mut lo, mut hi) = (0.0, r_omega);
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if load(c, version, st, dpi, mid, r_omega) > fz {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
