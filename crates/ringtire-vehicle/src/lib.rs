@@ -8,6 +8,8 @@ pub mod brakes;
 pub mod config;
 pub mod driveline;
 pub mod error;
+pub mod linear;
+pub mod maneuver;
 pub mod params;
 pub mod steering;
 pub mod suspension;
@@ -16,5 +18,6 @@ pub mod vehicle;
 
 pub use config::{VehicleFile, load_vehicle};
 pub use error::VehicleError;
+pub use maneuver::{Maneuver, ManeuverConfig, VehicleSection};
 pub use params::VehicleParams;
 pub use vehicle::{ChassisState, Controls, GRAVITY, InitialConditions, Vehicle, WHEELS};

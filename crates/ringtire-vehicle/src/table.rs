@@ -15,6 +15,8 @@ pub struct Table {
     y: Vec<f64>,
     /// Node slopes dy/dx from the Fritsch–Carlson rule.
     slope: Vec<f64>,
+    /// Straight lines between the points instead of PCHIP (input schedules).
+    linear: bool,
 }
 
 impl Table {
@@ -54,7 +56,18 @@ impl Table {
                 (w0 + w1) / (w0 / d0 + w1 / d1)
             };
         }
-        Ok(Self { x, y, slope })
+        Ok(Self { x, y, slope, linear: false })
+    }
+
+    /// A table with straight lines between the points (time schedules of inputs),
+    /// held constant outside.
+    pub fn new_linear(name: &str, x: Vec<f64>, y: Vec<f64>) -> Result<Self, VehicleError> {
+        let mut t = Self::new(name, x, y)?;
+        t.linear = true;
+        let n = t.x.len();
+        t.slope[0] = 0.0;
+        t.slope[n - 1] = 0.0;
+        Ok(t)
     }
 
     /// A table scaled in x and y (unit conversion at the file boundary).
@@ -81,6 +94,10 @@ impl Table {
         };
         let h = self.x[i + 1] - self.x[i];
         let s = (x - self.x[i]) / h;
+        if self.linear {
+            let secant = (self.y[i + 1] - self.y[i]) / h;
+            return (self.y[i] + secant * (x - self.x[i]), secant);
+        }
         let (y0, y1, m0, m1) = (self.y[i], self.y[i + 1], self.slope[i] * h, self.slope[i + 1] * h);
         // Cubic Hermite basis.
         let s2 = s * s;
@@ -135,6 +152,15 @@ mod tests {
         let (_, l) = t.eval(-1e-9);
         let (_, r) = t.eval(1e-9);
         assert!((l - r).abs() < 1e-3 * l.abs());
+    }
+
+    #[test]
+    fn linear_tables_are_straight_between_points_and_held_outside() {
+        let t = Table::new_linear("s", vec![0.0, 1.0, 3.0], vec![0.0, 2.0, 0.0]).unwrap();
+        assert!((t.value(0.5) - 1.0).abs() < 1e-12);
+        assert!((t.value(2.0) - 1.0).abs() < 1e-12);
+        assert_eq!(t.value(-1.0), 0.0);
+        assert_eq!(t.value(5.0), 0.0);
     }
 
     #[test]

@@ -99,12 +99,12 @@ pub struct ChassisState {
 
 /// Per-corner constants derived at construction.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Corner {
-    design: Vec3,
-    mass: f64,
-    spin_inertia: f64,
-    spring_preload: f64,
-    pressure: f64,
+pub(crate) struct Corner {
+    pub(crate) design: Vec3,
+    pub(crate) mass: f64,
+    pub(crate) spin_inertia: f64,
+    pub(crate) spring_preload: f64,
+    pub(crate) pressure: f64,
 }
 
 /// Everything one evaluation yields (kept as the recorded sample).
@@ -510,6 +510,15 @@ impl<T: Tire> Vehicle<T> {
         } else {
             Err(VehicleError::NonFinite { time_s: self.time, what: "chassis state".into() })
         }
+    }
+
+    /// The tire inputs of the current state on `planes` (FL, FR, RL, RR).
+    pub fn tire_inputs(&self, planes: &[EffectivePlane; 4]) -> [TireInput; 4] {
+        std::array::from_fn(|i| self.tire_input(i, &self.state, planes[i], [0.0; 2]))
+    }
+
+    pub(crate) fn corner(&self, i: usize) -> &Corner {
+        &self.corners[i]
     }
 
     /// Simulated time of the state [s].

@@ -1,0 +1,94 @@
+//! ISO 4138 constant-radius steady-state circle: understeer and roll gradients of the
+//! nonlinear vehicle against the linear theory of the same parameters (within 10 % below
+//! 0.3 g), and the lateral-acceleration limit against the tire's friction.
+mod common;
+use common::*;
+use ringtire_tire::Tire;
+use ringtire_vehicle::linear::steady_state_gradients;
+use ringtire_vehicle::steering::overall_ratio;
+use ringtire_vehicle::{GRAVITY, Maneuver, ManeuverConfig, Vehicle};
+
+pub struct CircleRun {
+    pub ay: Vec<f64>,
+    pub steer: Vec<f64>,
+    pub roll: Vec<f64>,
+    pub radius_error: f64,
+}
+
+/// Drive the 40 m circle with slowly increasing speed (0.1 m/s²) from 20 km/h.
+pub fn run_circle<T: Tire>(mut v: Vehicle<T>, duration: f64) -> CircleRun {
+    let cfg = ManeuverConfig::from_toml_str(
+        r#"
+        steering = { kind = "circle", radius_m = 40.0, preview_s = 0.6 }
+        brake = { kind = "none" }
+        speed = { kind = "ramp", accel_mps2 = 0.1, max_speed_kmh = 90.0 }
+        controller_period_s = 0.01
+        stop_when_stopped = false
+        "#,
+        "test",
+    )
+    .unwrap();
+    let mut driver = Maneuver::new(&cfg, v.params(), &v.measurements()).unwrap();
+    let ratio = overall_ratio(&v.params().steering);
+    let (i_sw, i_roll) = (channel(&v, "steering_wheel_angle"), channel(&v, "roll"));
+    let mut s = vec![0.0; v.channels().len()];
+    let mut run = CircleRun { ay: vec![], steer: vec![], roll: vec![], radius_error: 0.0 };
+    let h = 0.002;
+    let steps = (duration / h) as usize;
+    let centre = [0.0, 40.0];
+    for k in 0..steps {
+        let m = v.measurements();
+        let c = driver.controls(&m);
+        v.step(h, &c, &flat()).unwrap();
+        if k % 50 == 0 && v.time() > 5.0 {
+            v.sample(&mut s);
+            let m = v.measurements();
+            run.ay.push(m.lateral_acceleration);
+            run.steer.push(s[i_sw] / ratio);
+            run.roll.push(s[i_roll]);
+            let r = (m.position[0] - centre[0]).hypot(m.position[1] - centre[1]);
+            if m.lateral_acceleration < 0.6 * GRAVITY {
+                run.radius_error = run.radius_error.max((r - 40.0).abs());
+            }
+        }
+    }
+    run
+}
+
+/// Least-squares quadratic y = c0 + c1 x + c2 x² over the points with x in [lo, hi].
+pub fn quadratic_slope_at_zero(x: &[f64], y: &[f64], lo: f64, hi: f64) -> f64 {
+    let mut a = nalgebra::Matrix3::<f64>::zeros();
+    let mut b = nalgebra::Vector3::<f64>::zeros();
+    for (&xi, &yi) in x.iter().zip(y) {
+        if xi >= lo && xi <= hi {
+            let phi = nalgebra::Vector3::new(1.0, xi, xi * xi);
+            a += phi * phi.transpose();
+            b += phi * yi;
+        }
+    }
+    a.lu().solve(&b).unwrap()[1]
+}
+
+#[test]
+fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() {
+    let tire = SimpleTire::default();
+    let mu = tire.mu;
+    let v = vehicle_at(tire, 20.0 / 3.6);
+    let lin = steady_state_gradients(&v, &flat());
+    let run = run_circle(v, 125.0);
+    // Remove the path term L/R: δ − L/R is what the gradient acts on.
+    let k_sim = quadratic_slope_at_zero(&run.ay, &run.steer, 0.02 * GRAVITY, 0.3 * GRAVITY);
+    let roll_sim = quadratic_slope_at_zero(&run.ay, &run.roll, 0.02 * GRAVITY, 0.3 * GRAVITY);
+    let per_g = GRAVITY.to_degrees();
+    println!(
+        "understeer sim {:.3} linear {:.3} (tire only {:.3}) deg/g; roll sim {:.3} linear {:.3} deg/g; path term {:.3} m; radius error {:.3} m",
+        k_sim * per_g, lin.understeer * per_g, lin.tire_only * per_g, roll_sim * per_g, lin.roll * per_g, lin.path_term, run.radius_error
+    );
+    assert!((k_sim / lin.understeer - 1.0).abs() < 0.10, "understeer gradient");
+    assert!((roll_sim / lin.roll - 1.0).abs() < 0.10, "roll gradient");
+    assert!((lin.path_term / 2.6 - 1.0).abs() < 0.02, "path term ≈ wheelbase");
+    assert!(run.radius_error < 0.5, "radius held within 0.5 m below 0.6 g");
+    let ay_max = run.ay.iter().cloned().fold(0.0, f64::max) / GRAVITY;
+    println!("max ay {ay_max:.3} g, mu {mu}");
+    assert!(ay_max > 0.85 * mu && ay_max < 1.01 * mu, "lateral limit {ay_max} g vs mu {mu}");
+}
