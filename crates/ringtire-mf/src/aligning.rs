@@ -84,7 +84,11 @@ pub(crate) fn mz(c: &Coefficients, version: MfVersion, k: &Common, z: &Zeta, m: 
                 * zeta0)
         * k.lmuy_s
         * sign(k.vx)
-        * k.alpha_s.cos()
+        * if k.alpha_star {
+            k.alpha_s.cos()
+        } else {
+            k.cos_alpha
+        }
         + zeta8_m1; // (4.E47)
     let Br = (a.qbz9 * s.lky / k.lmuy_s + a.qbz10 * m.fy.By * m.fy.Cy) * z.z6; // (4.E45)
     let ratio = m.Kxk / Kya_p;
@@ -132,6 +136,10 @@ fn turn_slip_moment(c: &Coefficients, k: &Common, z: &Zeta, m: &MzInputs) -> (f6
     let (t, a) = (&c.turn_slip, &c.aligning);
     let R0 = c.dimension.unloaded_radius;
     let fz = m.fz_m;
+    if fz <= 0.0 {
+        // DEVIATION: MFeval evaluates 0/0 here (NaN); with no load there is no moment.
+        return (0.0, Zeta7::Real(1.0), 0.0);
+    }
     let mut Mzp_inf = t.qcrp1 * m.fy.muy.abs() * R0 * fz * (fz / k.fz0p).sqrt() * c.scaling.lmp; // (4.95)
     if Mzp_inf < 0.0 {
         Mzp_inf = 1e-6;
@@ -152,7 +160,11 @@ fn turn_slip_moment(c: &Coefficients, k: &Common, z: &Zeta, m: &MzInputs) -> (f6
         let Mzp90 = Mzp_inf * FRAC_2_PI * (t.qcrp2 * R0 * m.phit.abs()).atan() * m.Gyk; // (4.103)
         Mzp90 / Drp.abs()
     };
-    let zeta7 = if ratio <= 1.0 {
+    let zeta7 = if !ratio.is_finite() {
+        // DEVIATION: no turn-slip moment peak (Drφ = 0 or Kzγr0 = 0): MFeval gets NaN;
+        // leave the residual-moment shape unchanged.
+        Zeta7::Real(1.0)
+    } else if ratio <= 1.0 {
         Zeta7::Real(FRAC_2_PI * ratio.max(-1.0).acos())
     } else {
         Zeta7::Imaginary(FRAC_2_PI * ratio.acosh())

@@ -95,6 +95,8 @@ pub(crate) struct Common {
     pub gamma_s: f64,
     /// cos α' = Vcx/Vc' [P2012 (4.E6)].
     pub cos_alpha_p: f64,
+    /// cos α (limited α).
+    pub cos_alpha: f64,
     /// λ*μx, λ*μy [P2012 (4.E7)] (LMUV = 0 as in MFeval).
     pub lmux_s: f64,
     pub lmuy_s: f64,
@@ -118,8 +120,9 @@ impl Common {
         } else {
             (s.alpha, s.gamma)
         };
-        let vsy = s.alpha.tan() * s.vx.abs(); // [P2012 (2.12)] in ISO
-        let vc = (s.vx * s.vx + vsy * vsy).sqrt();
+        // Vc = |Vx|·sqrt(1 + tan²α) = |Vx|/|cos α| with Vsy = tan α·|Vx| [P2012 (2.12)].
+        let cos_alpha = s.alpha.cos();
+        let vc = s.vx.abs() / cos_alpha.abs();
         let vc_p = vc + EPS * sign_nz(vc); // (4.E6a)
         // Aμ = 1 and LMUV = 0: λ*μ = λ'μ = λμ (4.E7), (4.E8).
         let (lmux, lmuy) = (c.scaling.lmux, c.scaling.lmuy);
@@ -134,6 +137,7 @@ impl Common {
             alpha_s,
             gamma_s,
             cos_alpha_p: s.vx / vc_p, // (4.E6)
+            cos_alpha,
             lmux_s: lmux,
             lmuy_s: lmuy,
             lmux_p: lmux,

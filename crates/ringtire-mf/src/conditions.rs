@@ -187,7 +187,9 @@ impl Conditions {
         let mut flags = 0u16;
         let vx = input.vx;
         let vxlow = c.model.vxlow;
-        s.phit *= input.alpha.cos(); // MFeval: "empirically discovered"
+        if s.phit != 0.0 {
+            s.phit *= input.alpha.cos(); // MFeval: "empirically discovered"
+        }
         if vx.abs() <= vxlow {
             flags |= LimitFlags::LOW_SPEED;
             let linear = (vx / vxlow).abs();
@@ -198,9 +200,11 @@ impl Conditions {
         if vx < 0.0 {
             s.phit = -s.phit;
         }
-        let speed_sum = vx.abs() + (input.alpha.tan() * vx).abs();
-        if speed_sum < vxlow {
-            s.alpha *= speed_sum / vxlow;
+        if vx.abs() < vxlow {
+            let speed_sum = vx.abs() + (input.alpha.tan() * vx).abs();
+            if speed_sum < vxlow {
+                s.alpha *= speed_sum / vxlow;
+            }
         }
         let clamp = |v: &mut f64, lo: f64, hi: f64, f_lo: u16, f_hi: u16, flags: &mut u16| {
             if *v < lo {

@@ -34,7 +34,7 @@ pub(crate) fn my(c: &Coefficients, version: MfVersion, s: &Conditions, fx: f64) 
         -R0 * Fz0
             * c.scaling.lmy
             * (base + (r.qsy5 + r.qsy6 * (fz / Fz0)) * gamma * gamma)
-            * ((fz / Fz0).powf(r.qsy7) * (p / c.operating_conditions.nompres).powf(r.qsy8)) // (A48)
+            * ((fz / Fz0).powf(r.qsy7) * pow_unless_one(p / c.operating_conditions.nompres, r.qsy8)) // (A48)
     };
     if vx < 0.0 {
         my = -my;
@@ -49,4 +49,10 @@ pub(crate) fn my(c: &Coefficients, version: MfVersion, s: &Conditions, fx: f64) 
         my = -my;
     }
     my
+}
+
+/// x^y, with the common x = 1 (nominal pressure) answered without `powf`.
+#[inline]
+fn pow_unless_one(x: f64, y: f64) -> f64 {
+    if x == 1.0 { 1.0 } else { x.powf(y) }
 }

@@ -107,7 +107,7 @@ fn matches_mfeval_on_its_grid() {
             if ratio > e.0 {
                 *e = (ratio, diff, n + 2);
             }
-            if !(diff <= tol) {
+            if diff.is_nan() || diff > tol {
                 failures.push(format!(
                     "line {} {file} mode {use_mode} {col}: ours {mine}, MFeval {reference}",
                     n + 2
