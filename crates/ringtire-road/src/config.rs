@@ -9,9 +9,10 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::error::{finite, positive};
+use crate::iso8608::{Iso8608, TrackCoherence, class_gd_n0};
 use crate::obstacle::{Edge, Lateral, Obstacle, Section};
 use crate::profile::TrackProfile;
-use crate::{AnyRoad, Flat, Layers, RoadError};
+use crate::{AnyRoad, CrgRoad, Flat, Layers, RoadError};
 
 /// A road, as described in TOML. The `kind` key selects the variant.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -41,6 +42,16 @@ pub enum RoadConfig {
         /// Shift of the file's x: road x = file x + `x_offset_m` [m].
         #[serde(default)]
         x_offset_m: f64,
+        /// Friction scale [-].
+        #[serde(default = "one")]
+        friction: f64,
+    },
+    /// An ISO 8608 random road (two tracks).
+    Iso8608(Iso8608Config),
+    /// An ASAM OpenCRG file, evaluated as the official library does with its defaults.
+    Crg {
+        /// The .crg file (relative to the file naming it).
+        file: PathBuf,
         /// Friction scale [-].
         #[serde(default = "one")]
         friction: f64,
@@ -120,6 +131,178 @@ pub struct ObstacleConfig {
     pub track_band_m: Option<f64>,
 }
 
+/// Named ISO 8608 parameter sets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Iso8608Preset {
+    /// Class C at its geometric mean, w = 2, 0.01–10 cycles/m (see [`Iso8608::bad_asphalt`]).
+    BadAsphalt,
+}
+
+/// Left/right model of an ISO 8608 road.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LateralModel {
+    /// Coherence of an isotropic surface (long waves shared, short ones independent).
+    #[default]
+    Isotropic,
+    /// The same coherence `lr_coherence` at all wavelengths.
+    Constant,
+}
+
+/// An ISO 8608 road: give exactly one of `preset`, `class` or `gd_n0_m3`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Iso8608Config {
+    /// A named parameter set; other keys override it.
+    pub preset: Option<Iso8608Preset>,
+    /// ISO 8608 class "A"…"H" (geometric-mean Gd(n0)).
+    pub class: Option<String>,
+    /// Gd(n0) at n0 = 0.1 cycles/m [m³].
+    pub gd_n0_m3: Option<f64>,
+    /// Waviness w [-] (default 2).
+    pub waviness: Option<f64>,
+    /// Lowest spatial frequency [cycles/m] (default 0.01).
+    pub n_min_cycles_per_m: Option<f64>,
+    /// Highest spatial frequency [cycles/m] (default 10).
+    pub n_max_cycles_per_m: Option<f64>,
+    /// Generated length; the road repeats after it [m] (default 500).
+    pub length_m: Option<f64>,
+    /// Grid spacing [m] (default 0.01).
+    pub dx_m: Option<f64>,
+    /// Distance between the left and right track centres [m] (default 1.5).
+    pub track_width_m: Option<f64>,
+    /// x of the first grid point [m] (default 0).
+    pub x_start_m: Option<f64>,
+    /// Random seed (default 0): the same seed gives the same road.
+    #[serde(default)]
+    pub seed: u64,
+    /// Left/right model (default isotropic).
+    #[serde(default)]
+    pub lr_model: LateralModel,
+    /// Coherence for `lr_model = "constant"` [-] (1 identical, 0 independent).
+    pub lr_coherence: Option<f64>,
+    /// Friction scale [-].
+    #[serde(default = "one")]
+    pub friction: f64,
+}
+
+impl Iso8608Config {
+    /// The road parameters, validated.
+    pub fn parameters(&self) -> Result<Iso8608, RoadError> {
+        let base = Iso8608::bad_asphalt(self.seed);
+        let levels = [
+            self.preset.is_some(),
+            self.class.is_some(),
+            self.gd_n0_m3.is_some(),
+        ];
+        if levels.iter().filter(|&&b| b).count() != 1 {
+            return Err(RoadError::invalid(
+                "class",
+                "give exactly one of preset, class or gd_n0_m3",
+            ));
+        }
+        let gd_n0 = match (&self.class, self.gd_n0_m3) {
+            (Some(c), _) => {
+                let mut chars = c.chars();
+                match (chars.next().and_then(class_gd_n0), chars.next()) {
+                    (Some(g), None) => g,
+                    _ => {
+                        return Err(RoadError::invalid(
+                            "class",
+                            format!("must be one of A…H, got `{c}`"),
+                        ));
+                    }
+                }
+            }
+            (None, Some(g)) => positive("gd_n0_m3", g)?,
+            (None, None) => base.gd_n0,
+        };
+        let p = Iso8608 {
+            gd_n0,
+            waviness: positive("waviness", self.waviness.unwrap_or(base.waviness))?,
+            n_min: positive(
+                "n_min_cycles_per_m",
+                self.n_min_cycles_per_m.unwrap_or(base.n_min),
+            )?,
+            n_max: positive(
+                "n_max_cycles_per_m",
+                self.n_max_cycles_per_m.unwrap_or(base.n_max),
+            )?,
+            length: positive("length_m", self.length_m.unwrap_or(base.length))?,
+            dx: positive("dx_m", self.dx_m.unwrap_or(base.dx))?,
+            track_width: positive(
+                "track_width_m",
+                self.track_width_m.unwrap_or(base.track_width),
+            )?,
+            lateral: match (self.lr_model, self.lr_coherence) {
+                (LateralModel::Isotropic, None) => TrackCoherence::Isotropic,
+                (LateralModel::Isotropic, Some(_)) => {
+                    return Err(RoadError::invalid(
+                        "lr_coherence",
+                        "needs lr_model = \"constant\"",
+                    ));
+                }
+                (LateralModel::Constant, c) => {
+                    let c = c.ok_or_else(|| {
+                        RoadError::invalid(
+                            "lr_coherence",
+                            "is required for lr_model = \"constant\"",
+                        )
+                    })?;
+                    if !(0.0..=1.0).contains(&c) {
+                        return Err(RoadError::invalid(
+                            "lr_coherence",
+                            format!("must be within 0…1, got {c}"),
+                        ));
+                    }
+                    TrackCoherence::Constant(c)
+                }
+            },
+            seed: self.seed,
+            x0: finite("x_start_m", self.x_start_m.unwrap_or(base.x0))?,
+        };
+        if !(0.5..=5.0).contains(&p.waviness) {
+            return Err(RoadError::invalid(
+                "waviness",
+                format!("must be within 0.5…5, got {}", p.waviness),
+            ));
+        }
+        if p.n_min >= p.n_max {
+            return Err(RoadError::invalid(
+                "n_max_cycles_per_m",
+                "must be larger than n_min_cycles_per_m",
+            ));
+        }
+        if p.n_max > 0.5 / p.dx {
+            return Err(RoadError::invalid(
+                "n_max_cycles_per_m",
+                format!("must be ≤ 1/(2·dx_m) = {}", 0.5 / p.dx),
+            ));
+        }
+        if p.length * p.n_min < 1.0 {
+            return Err(RoadError::invalid(
+                "length_m",
+                "must be ≥ 1/n_min_cycles_per_m (the longest wavelength)",
+            ));
+        }
+        if p.length / p.dx > 5.0e7 {
+            return Err(RoadError::invalid(
+                "dx_m",
+                "length_m/dx_m exceeds 5e7 grid points",
+            ));
+        }
+        Ok(p)
+    }
+
+    fn build(&self) -> Result<TrackProfile, RoadError> {
+        Ok(self
+            .parameters()?
+            .generate()
+            .with_friction(friction_value(self.friction)?))
+    }
+}
+
 /// Default distance between wheel-track centres [m] (a mid-size car).
 pub const DEFAULT_TRACK_WIDTH_M: f64 = 1.5;
 /// Default width of an obstacle's track band [m] (wider than a car tire).
@@ -180,6 +363,11 @@ impl RoadConfig {
                 )?
                 .with_friction(friction_value(*friction)?),
             ),
+            RoadConfig::Iso8608(c) => AnyRoad::Profile(c.build()?),
+            RoadConfig::Crg { file, friction } => AnyRoad::Crg(Box::new(
+                CrgRoad::from_file(&resolve(base_dir, file))?
+                    .with_friction(friction_value(*friction)?),
+            )),
             RoadConfig::Layers { layers } => {
                 if layers.is_empty() {
                     return Err(RoadError::invalid("layers", "needs at least one road"));
@@ -394,6 +582,21 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.to_string().contains("layers[1].edge_radius_m"), "{e}");
+    }
+
+    #[test]
+    fn iso8608_keys() {
+        let r = build("kind = \"iso8608\"\npreset = \"bad_asphalt\"\nlength_m = 100\nseed = 3\n")
+            .unwrap();
+        assert!(r.height(10.0, 0.3).abs() < 0.2);
+        let e = build("kind = \"iso8608\"\nclass = \"C\"\ngd_n0_m3 = 1e-4\n").unwrap_err();
+        assert!(e.to_string().contains("exactly one"), "{e}");
+        let e = build("kind = \"iso8608\"\nclass = \"Q\"\n").unwrap_err();
+        assert!(e.to_string().contains("class"), "{e}");
+        let e = build("kind = \"iso8608\"\nclass = \"A\"\ndx_m = 0.1\n").unwrap_err();
+        assert!(e.to_string().contains("n_max_cycles_per_m"), "{e}");
+        let e = build("kind = \"iso8608\"\nclass = \"A\"\nlr_coherence = 0.5\n").unwrap_err();
+        assert!(e.to_string().contains("lr_model"), "{e}");
     }
 
     #[test]
