@@ -1,0 +1,126 @@
+//! All-or-nothing output folders: results are written into a hidden sibling folder and
+//! renamed into place only when complete, so an error never leaves a half-written result.
+
+use std::path::{Path, PathBuf};
+
+use crate::error::SimError;
+
+/// A folder being filled; becomes `target` on [`Staging::commit`], vanishes if dropped.
+#[derive(Debug)]
+pub struct Staging {
+    target: PathBuf,
+    temp: PathBuf,
+    committed: bool,
+}
+
+impl Staging {
+    /// Start writing results that will end up in `target`.
+    pub fn new(target: &Path) -> Result<Self, SimError> {
+        let name = target
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "results".to_string());
+        let parent = match target.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        std::fs::create_dir_all(&parent).map_err(|e| SimError::io(&parent, e))?;
+        let temp = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        if temp.exists() {
+            std::fs::remove_dir_all(&temp).map_err(|e| SimError::io(&temp, e))?;
+        }
+        std::fs::create_dir(&temp).map_err(|e| SimError::io(&temp, e))?;
+        Ok(Self {
+            target: target.to_path_buf(),
+            temp,
+            committed: false,
+        })
+    }
+
+    /// The folder to write into now.
+    pub fn path(&self) -> &Path {
+        &self.temp
+    }
+
+    /// Replace `target` (if it exists) with the completed folder.
+    pub fn commit(mut self) -> Result<PathBuf, SimError> {
+        let old = self.temp.with_extension("old");
+        if self.target.exists() {
+            std::fs::rename(&self.target, &old).map_err(|e| SimError::io(&self.target, e))?;
+        }
+        if let Err(e) = std::fs::rename(&self.temp, &self.target) {
+            // Put the previous results back before reporting.
+            if old.exists() {
+                let _ = std::fs::rename(&old, &self.target);
+            }
+            return Err(SimError::io(&self.target, e));
+        }
+        self.committed = true;
+        if old.exists() {
+            std::fs::remove_dir_all(&old).map_err(|e| SimError::io(&old, e))?;
+        }
+        Ok(self.target.clone())
+    }
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = std::fs::remove_dir_all(&self.temp);
+        }
+    }
+}
+
+/// Write `bytes` to `path` through a temporary file in the same folder and a rename.
+pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), SimError> {
+    let mut temp = path.as_os_str().to_owned();
+    temp.push(".partial");
+    let temp = PathBuf::from(temp);
+    std::fs::write(&temp, bytes).map_err(|e| SimError::io(&temp, e))?;
+    std::fs::rename(&temp, path).map_err(|e| SimError::io(path, e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir =
+            std::env::temp_dir().join(format!("ringtire-sim-atomic-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    #[test]
+    fn a_dropped_staging_leaves_nothing_and_keeps_old_results() {
+        let root = scratch("drop");
+        let target = root.join("out");
+        std::fs::create_dir_all(&target).unwrap();
+        std::fs::write(target.join("old.txt"), "old").unwrap();
+        {
+            let s = Staging::new(&target).unwrap();
+            std::fs::write(s.path().join("new.txt"), "new").unwrap();
+        }
+        let names: Vec<_> = std::fs::read_dir(&root)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names, vec![std::ffi::OsString::from("out")]);
+        assert!(target.join("old.txt").exists() && !target.join("new.txt").exists());
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn a_committed_staging_replaces_the_target() {
+        let root = scratch("commit");
+        let target = root.join("out");
+        std::fs::create_dir_all(&target).unwrap();
+        std::fs::write(target.join("old.txt"), "old").unwrap();
+        let s = Staging::new(&target).unwrap();
+        std::fs::write(s.path().join("new.txt"), "new").unwrap();
+        s.commit().unwrap();
+        assert!(target.join("new.txt").exists() && !target.join("old.txt").exists());
+        assert_eq!(std::fs::read_dir(&root).unwrap().count(), 1);
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+}
