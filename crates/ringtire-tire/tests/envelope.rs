@@ -153,7 +153,8 @@ fn two_by_two_cams_reduce_to_seed_equation_1() {
     for i in 0..200 {
         let x = 0.8 + i as f64 * 0.002;
         env.update(&road, &pose(x, 0.0, 0.0, 10.0), A, B);
-        let z = env.cam_heights(); // [right rear, right front, left rear, left front]
+        let mut z = [0.0; 4]; // [right rear, right front, left rear, left front]
+        env.cam_heights_into(&mut z);
         assert_eq!(env.rows_y(), &[-B, B]);
         let (zrr, zfr, zrl, zfl) = (z[0], z[1], z[2], z[3]);
         let e = env.envelope();

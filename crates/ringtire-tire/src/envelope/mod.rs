@@ -27,7 +27,8 @@
 //! wheel advances, and kept in ring buffers indexed by travelled distance; they are
 //! linearly interpolated to a fine grid (`FINE_PER_SAMPLE` points per sample) on which
 //! the cam heights ("nodes") are computed once each with an exact, pruned search. An
-//! update then only interpolates the nodes at the cam positions. Nothing allocates.
+//! update then only interpolates, at the cam positions, each node's row sum and
+//! y-moment (all that seed Eq. 1 needs). Nothing allocates.
 
 #![allow(non_snake_case)] // frame-subscript names (p_EC_E), as in tire.rs
 
@@ -105,6 +106,10 @@ pub struct Enveloper {
     half_width: f64,
     /// Lateral row positions y_j [m].
     rows_y: Vec<f64>,
+    /// Σ y_j² [m²].
+    rows_yy: f64,
+    /// Least-squares curvature weights along the length.
+    parabola_weights: Vec<f64>,
     samples: Window,
     fine: Window,
     nodes: Window,
@@ -113,8 +118,6 @@ pub struct Enveloper {
     z: Vec<f64>,
     /// Per-row bound used by the pruned search.
     row_max: Vec<f64>,
-    /// Cam heights of the last update, row-major (n_width × n_length) [m].
-    cams: Vec<f64>,
     /// Path state.
     travel: f64,
     ground: Option<(f64, f64)>,
@@ -156,13 +159,14 @@ impl Enveloper {
             max_spacing,
             half_width,
             rows_y: vec![0.0; nw],
+            rows_yy: 0.0,
+            parabola_weights: parabola_weights(params.n_length),
             samples,
             fine: Window::new(fine_span, nw),
-            nodes: Window::new(node_span, nw),
+            nodes: Window::new(node_span, nw + 2),
             xy: vec![(0.0, 0.0); batch],
             z: vec![0.0; batch],
             row_max: vec![0.0; nw],
-            cams: vec![0.0; nw * params.n_length],
             travel: 0.0,
             ground: None,
             heading: (1.0, 0.0),
@@ -181,12 +185,6 @@ impl Enveloper {
     /// Lateral positions of the cam rows in the heading frame [m].
     pub fn rows_y(&self) -> &[f64] {
         &self.rows_y
-    }
-
-    /// Cam heights of the last update in the earth frame [m], row-major: row j (lateral
-    /// position `rows_y()[j]`), cam k from rear (k = 0) to front.
-    pub fn cam_heights(&self) -> &[f64] {
-        &self.cams
     }
 
     /// The outputs of the last update.
@@ -214,6 +212,7 @@ impl Enveloper {
                 -half_width + 2.0 * half_width * j as f64 / (nw - 1) as f64
             };
         }
+        self.rows_yy = self.rows_y.iter().map(|y| y * y).sum();
         self.ground = None;
     }
 
@@ -244,16 +243,11 @@ impl Enveloper {
         };
         let spacing = (self.params.p_ls * 2.0 * a).clamp(self.fine_step, self.max_spacing); // seed: l_s = p_ls·2a
         self.refresh(road, spacing);
-        let (d_fz_ds_front, d_fz_ds_rear) = self.sample_cams(spacing);
-        let env = self.effective(spacing, d_fz_ds_front, d_fz_ds_rear, pose);
+        let (env, tan_y, tan_x) = self.effective(spacing, pose);
         self.last = env;
 
         let (hx, hy) = self.heading;
-        let n = Vec3::new(
-            -hx * env.beta_y.tan() + hy * env.beta_x.tan(),
-            -hy * env.beta_y.tan() - hx * env.beta_x.tan(),
-            1.0,
-        );
+        let n = Vec3::new(-hx * tan_y + hy * tan_x, -hy * tan_y - hx * tan_x, 1.0);
         self.plane = EffectivePlane {
             p_ER_E: Vec3::new(p.x, p.y, env.height),
             n_R_E: Unit::new_normalize(n),
@@ -306,8 +300,8 @@ impl Enveloper {
         let m = FINE_PER_SAMPLE as i64;
         let w = self.reach_steps as i64;
         let h = self.fine_step;
-        let n_lo = ((self.travel - 0.5 * spacing) / h).floor() as i64;
-        let n_hi = ((self.travel + 0.5 * spacing) / h).floor() as i64 + 2;
+        let n_lo = floor_index((self.travel - 0.5 * spacing) / h);
+        let n_hi = floor_index((self.travel + 0.5 * spacing) / h) + 2;
         let f_lo = n_lo - w;
         let f_hi = n_hi + w;
         let s_lo = f_lo.div_euclid(m);
@@ -321,12 +315,9 @@ impl Enveloper {
                 let i = f.div_euclid(m);
                 let t = f.rem_euclid(m) as f64 / m as f64;
                 let (z0, z1) = (self.samples.slot(i), self.samples.slot(i + 1));
-                let nw = z0.len();
-                let mut out = [0.0; MAX_CAMS];
-                for j in 0..nw {
-                    out[j] = z0[j] + t * (z1[j] - z0[j]);
+                for ((o, &a), &b) in self.fine.slot_mut(f).iter_mut().zip(z0).zip(z1) {
+                    *o = a + t * (b - a);
                 }
-                self.fine.slot_mut(f).copy_from_slice(&out[..nw]);
             }
         }
         for range in self.nodes.cover(n_lo..n_hi) {
@@ -367,107 +358,137 @@ impl Enveloper {
 
     /// Cam height at node `n` for every row: the exact maximum of
     /// `h(x) − z_low(x − X)` over the fine grid within the reach (seed Eq. 2), pruned
-    /// by the largest road sample in the window.
+    /// by the largest road sample in the window; then the row sum and y-moment.
     fn compute_node(&mut self, n: i64) {
         let m = FINE_PER_SAMPLE as i64;
         let w = self.reach_steps as i64;
         let nw = self.params.n_width;
-        self.row_max.iter_mut().for_each(|v| *v = f64::NEG_INFINITY);
+        self.row_max.fill(f64::NEG_INFINITY);
         for i in (n - w).div_euclid(m)..=(n + w).div_euclid(m) + 1 {
             for (r, &z) in self.row_max.iter_mut().zip(self.samples.slot(i)) {
                 *r = r.max(z);
             }
         }
-        let mut out = [0.0; MAX_CAMS];
+        let fine = &self.fine;
+        let node = self.nodes.slot_mut(n);
+        let (mut sum, mut moment) = (0.0, 0.0);
         for j in 0..nw {
-            let mut best = self.fine.get(n, j);
+            let mut best = fine.get(n, j);
             let slack = self.row_max[j];
-            for d in 1..=w {
-                let zl = self.contour[d as usize];
+            for (d, &zl) in (1..=w).zip(&self.contour[1..]) {
                 if zl >= slack - best {
                     break;
                 }
-                let cand = self.fine.get(n - d, j).max(self.fine.get(n + d, j)) - zl;
+                let cand = fine.get(n - d, j).max(fine.get(n + d, j)) - zl;
                 best = best.max(cand);
             }
-            out[j] = best;
+            node[j] = best;
+            sum += best;
+            moment += self.rows_y[j] * best;
         }
-        self.nodes.slot_mut(n).copy_from_slice(&out[..nw]);
+        node[nw] = sum;
+        node[nw + 1] = moment;
     }
 
-    /// Interpolate the nodes at every cam; returns the row-mean slopes dz/ds of the
-    /// front and rear cams.
-    fn sample_cams(&mut self, spacing: f64) -> (f64, f64) {
+    /// Node column `col` linearly interpolated at path position `x`, and its slope d/ds.
+    #[inline]
+    fn node_at(&self, x: f64, col: usize) -> (f64, f64) {
+        let u = x / self.fine_step;
+        let n = floor_index(u);
+        let t = u - n as f64;
+        let (z0, z1) = (self.nodes.get(n, col), self.nodes.get(n + 1, col));
+        (z0 + t * (z1 - z0), (z1 - z0) / self.fine_step)
+    }
+
+    /// Path position of cam k (0 = rear) for the front–rear spacing `spacing`.
+    #[inline]
+    fn cam_x(&self, k: usize, spacing: f64) -> f64 {
+        let nl = self.params.n_length;
+        self.travel - 0.5 * spacing + spacing * k as f64 / (nl - 1) as f64
+    }
+
+    /// Cam heights of the last update in the earth frame [m] into `out` (length
+    /// n_width × n_length), row-major: row j at lateral position `rows_y()[j]`, cam k
+    /// from rear (k = 0) to front. Nothing is written before the first update.
+    pub fn cam_heights_into(&self, out: &mut [f64]) {
+        if self.ground.is_none() {
+            return;
+        }
+        let nl = self.params.n_length;
+        for (idx, o) in out.iter_mut().enumerate().take(self.params.n_width * nl) {
+            *o = self
+                .node_at(self.cam_x(idx % nl, self.last.spacing), idx / nl)
+                .0;
+        }
+    }
+
+    /// seed Eq. (1), generalised to the cam grid, from the node row sums S and
+    /// y-moments Y interpolated at the cam positions (one pass over the length).
+    fn effective(&self, spacing: f64, pose: &WheelPose) -> (Envelope, f64, f64) {
         let nl = self.params.n_length;
         let nw = self.params.n_width;
+        let inv_nw = 1.0 / nw as f64;
         let h = self.fine_step;
-        let (mut front, mut rear) = (0.0, 0.0);
-        for k in 0..nl {
-            let x = self.travel - 0.5 * spacing + spacing * k as f64 / (nl - 1) as f64;
-            let u = x / h;
-            let n = u.floor();
-            let t = u - n;
-            let n = n as i64;
-            let (z0, z1) = (self.nodes.slot(n), self.nodes.slot(n + 1));
-            let mut slope = 0.0;
-            for j in 0..nw {
-                self.cams[j * nl + k] = z0[j] + t * (z1[j] - z0[j]);
-                slope += z1[j] - z0[j];
-            }
+        let (mut moment, mut parabola) = (0.0, 0.0);
+        let (mut zr, mut zf, mut dzr, mut dzf) = (0.0, 0.0, 0.0, 0.0);
+        for (k, &ck) in self.parabola_weights.iter().enumerate() {
+            let u = self.cam_x(k, spacing) / h;
+            let n = floor_index(u);
+            let t = u - n as f64;
+            let (a, b) = (self.nodes.slot(n), self.nodes.slot(n + 1));
+            let sum = a[nw] + t * (b[nw] - a[nw]);
+            moment += a[nw + 1] + t * (b[nw + 1] - a[nw + 1]);
+            parabola += ck * sum;
             if k == 0 {
-                rear = slope / (nw as f64 * h);
+                (zr, dzr) = (sum, (b[nw] - a[nw]) / h);
             }
             if k == nl - 1 {
-                front = slope / (nw as f64 * h);
+                (zf, dzf) = (sum, (b[nw] - a[nw]) / h);
             }
         }
-        (front, rear)
-    }
-
-    /// seed Eq. (1), generalised to the cam grid.
-    fn effective(&self, spacing: f64, d_front: f64, d_rear: f64, pose: &WheelPose) -> Envelope {
-        let nl = self.params.n_length;
-        let nw = self.params.n_width;
-        let (mut zf, mut zr) = (0.0, 0.0);
-        let (mut syy, mut sym) = (0.0, 0.0);
-        for (j, row) in self.cams.chunks_exact(nl).enumerate() {
-            zr += row[0];
-            zf += row[nl - 1];
-            let y = self.rows_y[j];
-            syy += y * y;
-            sym += y * row.iter().sum::<f64>() / nl as f64;
-        }
-        zf /= nw as f64;
-        zr /= nw as f64;
+        let (zf, zr, dzf, dzr) = (zf * inv_nw, zr * inv_nw, dzf * inv_nw, dzr * inv_nw);
         let height = 0.5 * (zf + zr); // seed Eq. (1): w
         let tan_y = (zf - zr) / spacing; // seed Eq. (1): tan βy
-        let tan_x = if syy > 0.0 { sym / syy } else { 0.0 }; // seed Eq. (1): tan βx (least squares)
-        // rate along the path: d(tan βy)/ds · ds/dt, ds/dt the speed along the heading
-        let speed = pose.v_EC_E.x * self.heading.0 + pose.v_EC_E.y * self.heading.1;
-        let d_tan_y_dt = (d_front - d_rear) / spacing * speed;
-        let curvature = if nl >= 3 {
-            // least-squares parabola through the row-mean length profile: 2·c2
-            let xs = |k: usize| spacing * (k as f64 / (nl - 1) as f64 - 0.5);
-            let mean_x2 = (0..nl).map(|k| xs(k).powi(2)).sum::<f64>() / nl as f64;
-            let (mut num, mut den) = (0.0, 0.0);
-            for k in 0..nl {
-                let e = xs(k).powi(2) - mean_x2;
-                let p = (0..nw).map(|j| self.cams[j * nl + k]).sum::<f64>() / nw as f64;
-                num += e * p;
-                den += e * e;
-            }
-            2.0 * num / den
+        // seed Eq. (1): tan βx, least squares over the row means of all cams
+        let tan_x = if self.rows_yy > 0.0 {
+            moment / (nl as f64 * self.rows_yy)
         } else {
             0.0
         };
-        Envelope {
+        // rate along the path: d(tan βy)/ds · ds/dt, ds/dt the speed along the heading
+        let speed = pose.v_EC_E.x * self.heading.0 + pose.v_EC_E.y * self.heading.1;
+        let d_tan_y_dt = (dzf - dzr) / spacing * speed;
+        let env = Envelope {
             height,
             beta_y: tan_y.atan(),
             beta_x: tan_x.atan(),
             d_beta_y_dt: d_tan_y_dt / (1.0 + tan_y * tan_y),
-            curvature,
+            curvature: parabola * inv_nw / (spacing * spacing),
             spacing,
             travel: self.travel,
-        }
+        };
+        (env, tan_y, tan_x)
     }
+}
+
+/// Weights c_k such that `Σ c_k p_k / l_s²` is the curvature 2·c2 of the least-squares
+/// parabola p ≈ c0 + c1·x + c2·x² through values p_k at x_k = l_s·(k/(n−1) − ½)
+/// (zero for n < 3, where no parabola is defined).
+fn parabola_weights(n: usize) -> Vec<f64> {
+    if n < 3 {
+        return vec![0.0; n];
+    }
+    let xi2: Vec<f64> = (0..n)
+        .map(|k| (k as f64 / (n - 1) as f64 - 0.5).powi(2))
+        .collect();
+    let mean = xi2.iter().sum::<f64>() / n as f64;
+    let den: f64 = xi2.iter().map(|v| (v - mean).powi(2)).sum();
+    xi2.iter().map(|v| 2.0 * (v - mean) / den).collect()
+}
+
+/// `floor(u)` as an index, without a libm call.
+#[inline]
+fn floor_index(u: f64) -> i64 {
+    let n = u as i64;
+    if (n as f64) > u { n - 1 } else { n }
 }
