@@ -14,6 +14,7 @@ pub mod iso8608;
 pub mod layers;
 pub mod obstacle;
 pub mod profile;
+pub mod table;
 
 pub use config::{ObstacleConfig, RoadConfig};
 pub use crg::CrgRoad;
