@@ -7,10 +7,13 @@ pub mod envelope;
 mod error;
 mod geometry;
 pub mod models;
+pub mod modes;
+pub mod rig;
 pub mod ring;
 pub mod tire;
 
 pub use error::TireError;
 pub use models::{MfRelaxed, MfSteady};
+pub use rig::{Rig, RigConfig};
 pub use ring::{RigidRing, RingOverrides, RingParams};
 pub use tire::{ContactOutput, EffectivePlane, MassProperties, Tire, TireInput, TireOutput};

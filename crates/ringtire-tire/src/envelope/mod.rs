@@ -33,10 +33,12 @@
 #![allow(non_snake_case)] // frame-subscript names (p_EC_E), as in tire.rs
 
 mod cam;
+mod contact;
 mod params;
 mod window;
 
 pub use cam::{contour_height, contour_reach};
+pub use contact::RoadContact;
 pub use params::{EnvelopeError, EnvelopeParams, MAX_CAMS};
 
 use crate::EffectivePlane;

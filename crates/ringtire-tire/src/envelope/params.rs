@@ -1,5 +1,6 @@
 //! Parameters of the tandem elliptical cam model (.tir `[CONTACT_PATCH]` section).
 
+use ringtire_mf::MfParams;
 use thiserror::Error;
 
 /// Why a set of enveloping parameters was rejected.
@@ -87,6 +88,34 @@ impl EnvelopeParams {
             n_width: 10,
             n_length: 10,
         }
+    }
+
+    /// The parameters of a .tir file (`[CONTACT_PATCH]` ELLIPS_*, `[MODEL]`
+    /// ROAD_INCREMENT, scaled by `[DIMENSION]` UNLOADED_RADIUS), validated. Missing keys
+    /// take the reader's MF-Swift defaults.
+    pub fn from_tir(tir: &MfParams) -> Result<Self, EnvelopeError> {
+        let c = &tir.c;
+        let r0 = c.dimension.unloaded_radius;
+        let cp = &c.contact_patch;
+        let count = |key: &'static str, v: f64, min: usize| -> Result<usize, EnvelopeError> {
+            if v.fract() == 0.0 && v >= min as f64 && v <= MAX_CAMS as f64 {
+                Ok(v as usize)
+            } else {
+                Err(EnvelopeError::BadCount { key, value: v, min, max: MAX_CAMS })
+            }
+        };
+        let p = Self {
+            a_e: cp.ellips_length * r0,
+            b_e: cp.ellips_height * r0,
+            c_e: cp.ellips_order,
+            p_ls: cp.ellips_shift,
+            max_step: cp.ellips_max_step,
+            road_increment: c.model.road_increment,
+            n_width: count("ELLIPS_NWIDTH", cp.ellips_nwidth, 1)?,
+            n_length: count("ELLIPS_NLENGTH", cp.ellips_nlength, 2)?,
+        };
+        p.validate()?;
+        Ok(p)
     }
 
     /// Check every value; the model runs only on validated parameters.

@@ -351,7 +351,9 @@ impl Tire for RigidRing {
         let phi = s.belt_rotation;
         let e_yb = (r * Vec3::new(-phi.z, 1.0, phi.x)).normalize();
         let d_rate = rt * (s.belt_velocity - input.v_EC_E - input.w_EC_E.cross(&d_E));
-        let phi_rate = rt * (s.belt_rate - input.w_EC_E) - Vec3::new(0.0, input.omega_rim, 0.0);
+        // The rim spins about C y, the belt about its own (tilted) axis: the relative
+        // small-angle rates take the rim's spin off along the belt's axis (−ψ, 1, γ).
+        let phi_rate = rt * (s.belt_rate - input.w_EC_E) - Vec3::new(-phi.z, 1.0, phi.x) * input.omega_rim;
         // Sidewall springs and dampers, force and moment on the belt, frame C.
         let f_sw = -(Vec3::new(p.c_bx, p.c_by, p.c_bz).component_mul(&s.belt_offset)
             + Vec3::new(p.k_bx, p.k_by, p.k_bz).component_mul(&d_rate));

@@ -1,0 +1,256 @@
+//! Modal analysis of the rigid-ring tyre: linearise the loaded, rolling tyre on the rig
+//! (axle fixed in space, wheel free to spin) by central finite differences of the model's
+//! own state derivative, solve the eigenproblem of the Jacobian (faer), and name each
+//! oscillatory mode after the motion that carries most of its kinetic energy.
+
+use faer::Mat;
+use ringtire_core::{OdeState, Vec3};
+use serde::Serialize;
+
+use crate::rig::{Rig, RigConfig, Schedule};
+use crate::ring::{RigidRing, RingState};
+use crate::tire::{EffectivePlane, Tire, TireInput};
+use crate::TireError;
+
+/// One eigenmode of the linearised tyre.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mode {
+    /// Dominant motion: `in_phase_rotation`, `anti_phase_rotation`, `vertical`,
+    /// `camber`, `yaw`, `lateral`, `longitudinal`, else `other`.
+    pub name: &'static str,
+    /// Damped frequency Im(λ)/2π [Hz].
+    pub frequency_hz: f64,
+    /// Damping ratio −Re(λ)/|λ| [-].
+    pub damping_ratio: f64,
+}
+
+/// Jacobian ∂f/∂y at `y0` by central differences with steps `1e-6·(1 + |y_j|)`.
+pub fn jacobian(y0: &[f64], mut f: impl FnMut(&[f64], &mut [f64])) -> Mat<f64> {
+    let n = y0.len();
+    let mut jac = Mat::<f64>::zeros(n, n);
+    let (mut yp, mut ym) = (y0.to_vec(), y0.to_vec());
+    let (mut fp, mut fm) = (vec![0.0; n], vec![0.0; n]);
+    for j in 0..n {
+        let eps = 1e-6 * (1.0 + y0[j].abs());
+        yp[j] = y0[j] + eps;
+        ym[j] = y0[j] - eps;
+        f(&yp, &mut fp);
+        f(&ym, &mut fm);
+        for i in 0..n {
+            jac[(i, j)] = (fp[i] - fm[i]) / (2.0 * eps);
+        }
+        yp[j] = y0[j];
+        ym[j] = y0[j];
+    }
+    jac
+}
+
+/// Kinetic-energy weights of the motions a mode can be named after, from an eigenvector
+/// (complex amplitudes) of the belt velocities (in C), belt rates and rim spin.
+struct Motion {
+    longitudinal: f64,
+    lateral: f64,
+    vertical: f64,
+    camber: f64,
+    yaw: f64,
+    rotation: f64,
+    /// Re(belt spin · conj(rim spin)) > 0: belt and rim turn together.
+    in_phase: bool,
+}
+
+impl Motion {
+    fn name(&self) -> &'static str {
+        let candidates = [
+            (self.longitudinal, "longitudinal"),
+            (self.lateral, "lateral"),
+            (self.vertical, "vertical"),
+            (self.camber, "camber"),
+            (self.yaw, "yaw"),
+            (self.rotation, "rotation"),
+        ];
+        let total: f64 = candidates.iter().map(|c| c.0).sum();
+        let (best, name) = candidates
+            .iter()
+            .copied()
+            .fold((0.0, "other"), |acc, c| if c.0 > acc.0 { c } else { acc });
+        if total <= 0.0 || best < 0.3 * total {
+            "other"
+        } else if name == "rotation" {
+            if self.in_phase { "in_phase_rotation" } else { "anti_phase_rotation" }
+        } else {
+            name
+        }
+    }
+}
+
+/// Modes of a linear system `jac`, named by `motion(eigenvector)`; only oscillatory modes
+/// (Im λ > 0 and above 1 Hz) are returned, sorted by frequency.
+fn modes_of(jac: &Mat<f64>, motion: impl Fn(&dyn Fn(usize) -> (f64, f64)) -> Motion) -> Result<Vec<Mode>, TireError> {
+    let evd = jac.eigen().map_err(|e| TireError::Config {
+        key: "modes".into(),
+        message: format!("eigen-decomposition failed: {e:?}"),
+    })?;
+    let s = evd.S().column_vector();
+    let u = evd.U();
+    let mut modes = Vec::new();
+    for k in 0..s.nrows() {
+        let lambda = s[k];
+        let (re, im) = (lambda.re, lambda.im);
+        let magnitude = (re * re + im * im).sqrt();
+        let f = im / std::f64::consts::TAU;
+        if im <= 0.0 || f < 1.0 || im < 1e-6 * magnitude {
+            continue;
+        }
+        let component = |i: usize| {
+            let c = u[(i, k)];
+            (c.re, c.im)
+        };
+        modes.push(Mode {
+            name: motion(&component).name(),
+            frequency_hz: f,
+            damping_ratio: -re / magnitude,
+        });
+    }
+    modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+    Ok(modes)
+}
+
+fn energy(weight: f64, c: (f64, f64)) -> f64 {
+    weight * (c.0 * c.0 + c.1 * c.1)
+}
+
+/// Index of the first belt velocity and belt rate entries in the packed [`RingState`].
+const BELT_VELOCITY: usize = 3;
+const BELT_RATE: usize = 9;
+
+/// Energy split of a ring eigenvector with the road contact `r` below the belt centre:
+/// a belt that rolls or tilts about its contact point is rotating (in-plane) or
+/// cambering (out-of-plane); a contact point that moves is translating. So the
+/// translational weights use the contact point's velocity (v_x − r·ω_y, v_y + r·ω_x)
+/// and the rotational ones the inertia about the contact point (I + m r²).
+/// `rim` is the index of the rim spin (None when the rim is held).
+fn ring_motion(c: &dyn Fn(usize) -> (f64, f64), p: &crate::RingParams, r: f64, rim: Option<(usize, f64)>) -> Motion {
+    let (m, ix, iy) = (p.belt_mass, p.belt_ixx, p.belt_iyy);
+    let (vx, vy, vz) = (c(BELT_VELOCITY), c(BELT_VELOCITY + 1), c(BELT_VELOCITY + 2));
+    let (wx, wy, wz) = (c(BELT_RATE), c(BELT_RATE + 1), c(BELT_RATE + 2));
+    let contact_x = (vx.0 - r * wy.0, vx.1 - r * wy.1);
+    let contact_y = (vy.0 + r * wx.0, vy.1 + r * wx.1);
+    let (rim_energy, in_phase) = match rim {
+        Some((i, inertia)) => {
+            let w = c(i);
+            (energy(inertia, w), wy.0 * w.0 + wy.1 * w.1 > 0.0)
+        }
+        None => (0.0, false),
+    };
+    Motion {
+        longitudinal: energy(m, contact_x),
+        lateral: energy(m, contact_y),
+        vertical: energy(m, vz),
+        camber: energy(ix + m * r * r, wx),
+        yaw: energy(ix, wz),
+        rotation: energy(iy + m * r * r, wy) + rim_energy,
+        in_phase,
+    }
+}
+
+/// Modes of the loaded tyre rolling at `speed_kmh` under `fz_n` on the rig: the axle is
+/// held at the height that carries `fz_n` in steady free rolling, the rim spins freely
+/// with the rig's default rim inertia (0.2 kg m² plus the tyre's rim share).
+pub fn rolling_modes(tire: RigidRing, fz_n: f64, speed_kmh: f64) -> Result<Vec<Mode>, TireError> {
+    if !(fz_n.is_finite() && fz_n > 0.0) {
+        return Err(TireError::Config {
+            key: "fz_n".into(),
+            message: format!("load must be positive, got {fz_n}"),
+        });
+    }
+    if !speed_kmh.is_finite() {
+        return Err(TireError::Config {
+            key: "speed_kmh".into(),
+            message: "speed must be finite".into(),
+        });
+    }
+    let plane = EffectivePlane::level(0.0);
+    // Settle in steady free rolling under the load, then fix the axle at that height.
+    let loaded: RigConfig = RigConfig {
+        fz_n: Some(Schedule::Constant(fz_n)),
+        ..rig_config(speed_kmh)
+    };
+    let mut rig = Rig::new(tire.clone(), loaded, plane)?;
+    for _ in 0..3000 {
+        rig.step(5e-4);
+    }
+    let height = rig.wheel_centre().z;
+    let fixed = RigConfig {
+        axle_height_m: Some(Schedule::Constant(height)),
+        ..rig_config(speed_kmh)
+    };
+    let mut held = Rig::new(tire, fixed, plane)?;
+    held.set_packed_state(rig.packed_state());
+    for _ in 0..2000 {
+        held.step(5e-4);
+    }
+    let n = RingState::LEN;
+    let y_all = held.packed_state().to_vec();
+    // Modal states: the tyre's and the rim spin (axle height and travel excluded).
+    let y0: Vec<f64> = y_all[..=n].to_vec();
+    let mut full = y_all.clone();
+    let mut dfull = vec![0.0; y_all.len()];
+    let jac = jacobian(&y0, |y, dy| {
+        full[..=n].copy_from_slice(y);
+        held.derivative_of(&full, &mut dfull);
+        dy.copy_from_slice(&dfull[..=n]);
+    });
+    let p = *held.tire().params();
+    let r = held.output().contact.rl - held.output().belt_deflection[2];
+    let i_w = rig_config(speed_kmh).rim_inertia_kgm2 + held.tire().rim_share().i_polar;
+    modes_of(&jac, |c| ring_motion(c, &p, r, Some((n, i_w))))
+}
+
+fn rig_config(speed_kmh: f64) -> RigConfig {
+    RigConfig {
+        speed_kmh: Schedule::Constant(speed_kmh),
+        fz_n: None,
+        axle_height_m: None,
+        slip_angle_deg: Schedule::default(),
+        camber_deg: Schedule::default(),
+        brake_torque_nm: Schedule::default(),
+        drive_torque_nm: Schedule::default(),
+        spin: crate::rig::Spin::Free,
+        wheel_speed_rpm: None,
+        surface: crate::rig::Surface::Flat,
+        drum_radius_m: None,
+        rim_inertia_kgm2: 0.2,
+        axle_mass_kg: 30.0,
+        pressure_bar: None,
+        friction: 1.0,
+    }
+}
+
+/// Modes of the belt alone: tyre off the road, rim held fixed and not spinning. With
+/// the FREQ_* reading of `docs/rigid-ring.md` these are the .tir's FREQ_* (damped by
+/// DAMP_*).
+pub fn held_rim_modes(tire: &RigidRing) -> Result<Vec<Mode>, TireError> {
+    let input = TireInput {
+        p_EC_E: Vec3::new(0.0, 0.0, 10.0),
+        v_EC_E: Vec3::zeros(),
+        r_EC: ringtire_core::Rot3::identity(),
+        w_EC_E: Vec3::zeros(),
+        omega_rim: 0.0,
+        plane: EffectivePlane::level(0.0),
+        pressure: 0.0,
+    };
+    let s0 = tire.initial_state(&input);
+    let mut y0 = vec![0.0; RingState::LEN];
+    s0.pack(&mut y0);
+    // Only the belt's 12 states: the contact and slip states decay on their own.
+    let belt = 12;
+    let jac = jacobian(&y0[..belt], |y, dy| {
+        let mut full = y0.clone();
+        full[..belt].copy_from_slice(y);
+        let (ds, _) = tire.evaluate(&RingState::unpack(&full), &input);
+        let mut d = vec![0.0; RingState::LEN];
+        ds.pack(&mut d);
+        dy.copy_from_slice(&d[..belt]);
+    });
+    modes_of(&jac, |c| ring_motion(c, tire.params(), 0.0, None))
+}

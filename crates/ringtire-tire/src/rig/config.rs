@@ -1,0 +1,289 @@
+//! The `[rig]` table of a scenario: the fixed-axle tyre test rig (flat road or drum,
+//! prescribed load or axle height, speed, slip angle, camber, brake and drive torque,
+//! wheel spin free or driven). Units are in the keys; unknown keys are errors.
+
+use serde::Deserialize;
+
+use crate::TireError;
+
+/// A value over time: a constant, or a table of `[time_s, value]` rows interpolated
+/// linearly and held beyond its ends. Two rows at the same time make a step.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum Schedule {
+    /// The same value at all times.
+    Constant(f64),
+    /// `[[t0, v0], [t1, v1], ...]` with non-decreasing times [s].
+    Table(Vec<[f64; 2]>),
+}
+
+impl Default for Schedule {
+    fn default() -> Self {
+        Schedule::Constant(0.0)
+    }
+}
+
+impl Schedule {
+    /// The value at time `t` [s].
+    pub fn at(&self, t: f64) -> f64 {
+        match self {
+            Schedule::Constant(v) => *v,
+            Schedule::Table(rows) => {
+                let (first, last) = (rows[0], rows[rows.len() - 1]);
+                if t <= first[0] {
+                    return first[1];
+                }
+                if t >= last[0] {
+                    return last[1];
+                }
+                // Last row with time ≤ t; on a step (equal times) the later value wins.
+                let i = rows.partition_point(|r| r[0] <= t) - 1;
+                let (a, b) = (rows[i], rows[i + 1]);
+                let span = b[0] - a[0];
+                if span <= 0.0 {
+                    b[1]
+                } else {
+                    a[1] + (b[1] - a[1]) * (t - a[0]) / span
+                }
+            }
+        }
+    }
+
+    /// Rate of change at `t` [unit/s] (0 on constants, steps and outside the table).
+    pub fn rate(&self, t: f64) -> f64 {
+        match self {
+            Schedule::Constant(_) => 0.0,
+            Schedule::Table(rows) => {
+                if t <= rows[0][0] || t >= rows[rows.len() - 1][0] {
+                    return 0.0;
+                }
+                let i = rows.partition_point(|r| r[0] <= t) - 1;
+                let (a, b) = (rows[i], rows[i + 1]);
+                let span = b[0] - a[0];
+                if span <= 0.0 { 0.0 } else { (b[1] - a[1]) / span }
+            }
+        }
+    }
+
+    /// Check finiteness and non-decreasing times; `key` names the value in errors.
+    pub fn validate(&self, key: &str) -> Result<(), TireError> {
+        let bad = |message: &str| {
+            Err(TireError::Config {
+                key: key.to_string(),
+                message: message.to_string(),
+            })
+        };
+        match self {
+            Schedule::Constant(v) if !v.is_finite() => bad("must be a finite number"),
+            Schedule::Constant(_) => Ok(()),
+            Schedule::Table(rows) if rows.is_empty() => bad("table must have at least one [time_s, value] row"),
+            Schedule::Table(rows) => {
+                if rows.iter().any(|r| !r[0].is_finite() || !r[1].is_finite()) {
+                    return bad("table entries must be finite numbers");
+                }
+                if rows.windows(2).any(|w| w[1][0] < w[0][0]) {
+                    return bad("table times must not decrease");
+                }
+                Ok(())
+            }
+        }
+    }
+
+    fn any(&self, pred: impl Fn(f64) -> bool) -> bool {
+        match self {
+            Schedule::Constant(v) => pred(*v),
+            Schedule::Table(rows) => rows.iter().any(|r| pred(r[1])),
+        }
+    }
+}
+
+/// How the wheel spins.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Spin {
+    /// The rim turns under the tyre's torque, the drive torque and the brake.
+    #[default]
+    Free,
+    /// The rim turns at `wheel_speed_rpm`.
+    Driven,
+}
+
+/// The running surface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Surface {
+    /// A flat road (or flat belt) moving under the fixed axle.
+    #[default]
+    Flat,
+    /// A drum of `drum_radius_m`.
+    Drum,
+}
+
+fn default_rim_inertia() -> f64 {
+    0.2
+}
+
+fn default_axle_mass() -> f64 {
+    30.0
+}
+
+fn default_friction() -> f64 {
+    1.0
+}
+
+/// The `[rig]` table.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RigConfig {
+    /// Road (belt or drum surface) speed [km/h]; negative runs in reverse.
+    pub speed_kmh: Schedule,
+    /// Prescribed vertical hub load [N] (the axle is free vertically). Exactly one of
+    /// `fz_n` and `axle_height_m` is given.
+    pub fz_n: Option<Schedule>,
+    /// Prescribed wheel-centre height above the undisturbed road z = 0 [m] (the axle is
+    /// fixed; obstacles raise the effective plane, not the axle).
+    pub axle_height_m: Option<Schedule>,
+    /// Slip angle of the wheel to the direction of travel [deg] (> 0 gives Fy < 0).
+    #[serde(default)]
+    pub slip_angle_deg: Schedule,
+    /// Inclination of the wheel (rotation about the forward axis, ISO) [deg].
+    #[serde(default)]
+    pub camber_deg: Schedule,
+    /// Brake torque capacity [N m] (≥ 0): opposes the spin, holds the wheel at rest.
+    #[serde(default)]
+    pub brake_torque_nm: Schedule,
+    /// Drive torque on the rim [N m] (positive drives forward).
+    #[serde(default)]
+    pub drive_torque_nm: Schedule,
+    /// `"free"` (default) or `"driven"`.
+    #[serde(default)]
+    pub spin: Spin,
+    /// Rim speed when `spin = "driven"` [rpm].
+    pub wheel_speed_rpm: Option<Schedule>,
+    /// `"flat"` (default) or `"drum"`.
+    #[serde(default)]
+    pub surface: Surface,
+    /// Drum radius when `surface = "drum"` [m].
+    pub drum_radius_m: Option<f64>,
+    /// Spin inertia of the rim and hub without the tyre [kg m²] (default 0.2).
+    #[serde(default = "default_rim_inertia")]
+    pub rim_inertia_kgm2: f64,
+    /// Mass moving vertically with the axle under a prescribed load [kg] (default 30).
+    #[serde(default = "default_axle_mass")]
+    pub axle_mass_kg: f64,
+    /// Inflation pressure [bar] (default: the file's INFLPRES).
+    pub pressure_bar: Option<f64>,
+    /// Friction scale of the surface [-] (default 1).
+    #[serde(default = "default_friction")]
+    pub friction: f64,
+}
+
+/// How the axle is held vertically.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AxleSupport {
+    /// Hub load [N] over time; the axle is free vertically.
+    Load(Schedule),
+    /// Wheel-centre height [m] over time.
+    Height(Schedule),
+}
+
+impl RigConfig {
+    /// Check the table: exactly one vertical support, finite values, spin and surface
+    /// keys consistent. Errors name the key and what was expected.
+    pub fn validate(&self) -> Result<AxleSupport, TireError> {
+        let err = |key: &str, message: &str| TireError::Config {
+            key: format!("rig.{key}"),
+            message: message.to_string(),
+        };
+        self.speed_kmh.validate("rig.speed_kmh")?;
+        self.slip_angle_deg.validate("rig.slip_angle_deg")?;
+        self.camber_deg.validate("rig.camber_deg")?;
+        self.brake_torque_nm.validate("rig.brake_torque_nm")?;
+        self.drive_torque_nm.validate("rig.drive_torque_nm")?;
+        if self.brake_torque_nm.any(|v| v < 0.0) {
+            return Err(err("brake_torque_nm", "brake torque capacity must be ≥ 0"));
+        }
+        if self.slip_angle_deg.any(|v| v.abs() >= 89.0) || self.camber_deg.any(|v| v.abs() >= 60.0) {
+            return Err(err("slip_angle_deg", "slip angle must be within ±89°, camber within ±60°"));
+        }
+        let support = match (&self.fz_n, &self.axle_height_m) {
+            (Some(fz), None) => {
+                fz.validate("rig.fz_n")?;
+                if fz.any(|v| v < 0.0) {
+                    return Err(err("fz_n", "load must be ≥ 0 N"));
+                }
+                AxleSupport::Load(fz.clone())
+            }
+            (None, Some(h)) => {
+                h.validate("rig.axle_height_m")?;
+                if h.any(|v| v <= 0.0) {
+                    return Err(err("axle_height_m", "axle height must be > 0 m"));
+                }
+                AxleSupport::Height(h.clone())
+            }
+            _ => return Err(err("fz_n", "give exactly one of `fz_n` and `axle_height_m`")),
+        };
+        match (self.spin, &self.wheel_speed_rpm) {
+            (Spin::Driven, Some(w)) => w.validate("rig.wheel_speed_rpm")?,
+            (Spin::Driven, None) => return Err(err("wheel_speed_rpm", "required when spin = \"driven\"")),
+            (Spin::Free, Some(_)) => return Err(err("wheel_speed_rpm", "only used with spin = \"driven\"")),
+            (Spin::Free, None) => {}
+        }
+        match (self.surface, self.drum_radius_m) {
+            (Surface::Drum, Some(r)) if r.is_finite() && r > 0.0 => {}
+            (Surface::Drum, _) => return Err(err("drum_radius_m", "a positive drum radius is required when surface = \"drum\"")),
+            (Surface::Flat, Some(_)) => return Err(err("drum_radius_m", "only used with surface = \"drum\"")),
+            (Surface::Flat, None) => {}
+        }
+        for (key, v) in [
+            ("rim_inertia_kgm2", self.rim_inertia_kgm2),
+            ("axle_mass_kg", self.axle_mass_kg),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(err(key, "must be positive"));
+            }
+        }
+        if let Some(p) = self.pressure_bar {
+            if !(p.is_finite() && p > 0.0) {
+                return Err(err("pressure_bar", "must be positive"));
+            }
+        }
+        if !(self.friction.is_finite() && self.friction >= 0.0) {
+            return Err(err("friction", "must be ≥ 0"));
+        }
+        Ok(support)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn schedule_interpolates_holds_and_steps() {
+        let s: Schedule = toml::from_str::<toml::Table>("s = [[0.0, 0.0], [1.0, 2.0], [1.0, 5.0], [2.0, 5.0]]")
+            .unwrap()["s"]
+            .clone()
+            .try_into()
+            .unwrap();
+        assert_eq!(s.at(-1.0), 0.0);
+        assert_eq!(s.at(0.5), 1.0);
+        assert_eq!(s.at(1.0), 5.0);
+        assert_eq!(s.at(3.0), 5.0);
+        assert_eq!(s.rate(0.5), 2.0);
+    }
+
+    #[test]
+    fn unknown_keys_and_missing_support_are_errors() {
+        assert!(toml::from_str::<RigConfig>("speed_kmh = 39.0\nfz_n = 4000.0\nspeed = 1.0").is_err());
+        let c: RigConfig = toml::from_str("speed_kmh = 39.0").unwrap();
+        assert!(c.validate().is_err());
+        let c: RigConfig = toml::from_str("speed_kmh = 39.0\nfz_n = -5.0").unwrap();
+        assert!(c.validate().is_err());
+        let c: RigConfig = toml::from_str("speed_kmh = 39.0\nfz_n = 4000.0\nsurface = \"drum\"").unwrap();
+        assert!(c.validate().is_err());
+        let c: RigConfig =
+            toml::from_str("speed_kmh = [[0.0, 39.0], [1.0, 0.0]]\nfz_n = 4000.0\nbrake_torque_nm = 300.0").unwrap();
+        assert!(matches!(c.validate(), Ok(AxleSupport::Load(_))));
+    }
+}

@@ -1,0 +1,438 @@
+//! The fixed-axle tyre test rig: a wheel on a flat road (or drum) moving under it at a
+//! scheduled speed, with scheduled slip angle, camber, brake and drive torque, the axle
+//! loaded with a force or held at a height, the wheel free to spin or driven.
+//!
+//! The rig integrates the tyre's state together with the rim spin Ω, the axle height and
+//! the distance travelled, with the classical RK4 at the step the caller chooses
+//! (`docs/rigid-ring.md` explains the choice). The effective road plane is an input of
+//! every step ([`Rig::set_plane`]), so an enveloping model can feed it; on a flat road it
+//! is the level plane z = 0.
+//!
+//! The brake is a friction torque: while the wheel spins it opposes the spin with its
+//! capacity; once the spin reaches zero the rim is locked (exactly Ω = 0) for as long as
+//! the torque needed to hold it stays within the capacity. No creep, no chatter.
+
+mod config;
+
+use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
+
+pub use config::{AxleSupport, RigConfig, Schedule, Spin, Surface};
+
+use crate::tire::{EffectivePlane, Tire, TireInput, TireOutput};
+use crate::TireError;
+
+/// Extra states of the rig after the tyre's: rim spin Ω [rad/s], axle height z [m],
+/// axle vertical velocity [m/s], distance travelled x [m].
+const RIG_STATES: usize = 4;
+
+/// The rig with its tyre, state and integrator.
+#[derive(Debug, Clone)]
+pub struct Rig<T: Tire> {
+    tire: T,
+    config: RigConfig,
+    support: AxleSupport,
+    /// Total spin inertia: rim + the tyre's rim share [kg m²].
+    spin_inertia: f64,
+    pressure: f64,
+    plane: EffectivePlane,
+    state: Vec<f64>,
+    time: f64,
+    locked: bool,
+    integrator: Rk4,
+    warnings: Vec<String>,
+}
+
+/// The rig's right-hand side for one step (plane, lock flag and schedules frozen).
+struct RigSystem<'a, T: Tire> {
+    rig: &'a Rig<T>,
+}
+
+/// Kinematic inputs at one instant.
+struct Drive {
+    speed: f64,
+    orientation: Rot3,
+}
+
+impl<T: Tire> Rig<T> {
+    /// A rig running `tire` as `config` says, on `plane` at the start.
+    ///
+    /// Under a prescribed load the axle starts at the height where the tyre at rest
+    /// carries it; the rim starts at the free-rolling spin V/Re.
+    pub fn new(tire: T, config: RigConfig, plane: EffectivePlane) -> Result<Self, TireError> {
+        let support = config.validate()?;
+        let spin_inertia = config.rim_inertia_kgm2 + tire.rim_share().i_polar;
+        let pressure = config.pressure_bar.map(|b| b * 1e5).unwrap_or(0.0);
+        let n = T::State::LEN + RIG_STATES;
+        let mut rig = Self {
+            tire,
+            config,
+            support,
+            spin_inertia,
+            pressure,
+            plane,
+            state: vec![0.0; n],
+            time: 0.0,
+            locked: false,
+            integrator: Rk4::new(n),
+            warnings: Vec::new(),
+        };
+        rig.initialise()?;
+        Ok(rig)
+    }
+
+    fn drive(&self, t: f64) -> Drive {
+        let c = &self.config;
+        let alpha = c.slip_angle_deg.at(t).to_radians();
+        let gamma = c.camber_deg.at(t).to_radians();
+        Drive {
+            speed: c.speed_kmh.at(t) / 3.6,
+            // Heading yawed by −α from the travel direction (E x), then inclined by γ
+            // about the wheel's forward axis.
+            orientation: Rot3::from_axis_angle(&Vec3::z_axis(), -alpha)
+                * Rot3::from_axis_angle(&Vec3::x_axis(), gamma),
+        }
+    }
+
+    fn input_at(&self, t: f64, omega: f64, z: f64, vz: f64, x: f64) -> TireInput {
+        let d = self.drive(t);
+        TireInput {
+            p_EC_E: Vec3::new(x, 0.0, z),
+            v_EC_E: Vec3::new(d.speed, 0.0, vz),
+            r_EC: d.orientation,
+            w_EC_E: Vec3::zeros(),
+            omega_rim: omega,
+            plane: self.plane,
+            pressure: self.pressure,
+        }
+    }
+
+    /// Static hub load at axle height `z` with the tyre at rest under that input.
+    fn static_load(&self, z: f64, omega: f64) -> f64 {
+        let input = self.input_at(0.0, omega, z, 0.0, 0.0);
+        let s = self.tire.initial_state(&input);
+        self.tire.evaluate(&s, &input).1.f_hub_E.z
+    }
+
+    fn initialise(&mut self) -> Result<(), TireError> {
+        let n = T::State::LEN;
+        let speed = self.drive(0.0).speed;
+        let ground = self.plane.p_ER_E.z;
+        // Spin from the rolling radius at the initial load (two fixed-point passes).
+        let mut omega = 0.0;
+        let mut z = match &self.support {
+            AxleSupport::Height(h) => h.at(0.0),
+            AxleSupport::Load(_) => ground + 0.3,
+        };
+        for _ in 0..3 {
+            if let AxleSupport::Load(fz) = &self.support {
+                z = self.height_for_load(fz.at(0.0), omega)?;
+            }
+            let input = self.input_at(0.0, omega, z, 0.0, 0.0);
+            let s = self.tire.initial_state(&input);
+            let re = self.tire.evaluate(&s, &input).1.contact.re;
+            omega = match self.config.spin {
+                Spin::Driven => self.wheel_speed(0.0),
+                Spin::Free if re > 0.0 => speed / re,
+                Spin::Free => 0.0,
+            };
+        }
+        let input = self.input_at(0.0, omega, z, 0.0, 0.0);
+        self.tire.initial_state(&input).pack(&mut self.state[..n]);
+        self.state[n] = omega;
+        self.state[n + 1] = z;
+        self.state[n + 2] = 0.0;
+        self.state[n + 3] = 0.0;
+        Ok(())
+    }
+
+    fn height_for_load(&self, fz: f64, omega: f64) -> Result<f64, TireError> {
+        let ground = self.plane.p_ER_E.z;
+        let (mut lo, mut hi) = (ground, ground + 2.0);
+        if self.static_load(hi, omega) > fz {
+            return Err(TireError::Config {
+                key: "rig.fz_n".into(),
+                message: "the tyre carries more than this load even 2 m above the road".into(),
+            });
+        }
+        if self.static_load(lo, omega) < fz {
+            return Err(TireError::Config {
+                key: "rig.fz_n".into(),
+                message: format!("the tyre cannot carry {fz} N"),
+            });
+        }
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if self.static_load(mid, omega) > fz {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Ok(0.5 * (lo + hi))
+    }
+
+    fn wheel_speed(&self, t: f64) -> f64 {
+        self.config
+            .wheel_speed_rpm
+            .as_ref()
+            .map_or(0.0, |w| w.at(t) * std::f64::consts::TAU / 60.0)
+    }
+
+    /// The tyre input and the rig's prescribed quantities at the current state.
+    pub fn input(&self) -> TireInput {
+        self.input_of(self.time, &self.state)
+    }
+
+    fn input_of(&self, t: f64, y: &[f64]) -> TireInput {
+        let n = T::State::LEN;
+        let omega = match self.config.spin {
+            Spin::Driven => self.wheel_speed(t),
+            Spin::Free if self.locked => 0.0,
+            Spin::Free => y[n],
+        };
+        let (z, vz) = match &self.support {
+            AxleSupport::Height(h) => (h.at(t), h.rate(t)),
+            AxleSupport::Load(_) => (y[n + 1], y[n + 2]),
+        };
+        self.input_at(t, omega, z, vz, y[n + 3])
+    }
+
+    /// Spin torque on the rim from the tyre and the drive (brake excluded) [N m].
+    fn spin_torque(&self, t: f64, input: &TireInput, out: &TireOutput) -> f64 {
+        out.m_hub_E.dot(&(input.r_EC * Vec3::y())) + self.config.drive_torque_nm.at(t)
+    }
+
+    /// Advance by `h` [s] with the current plane held over the step.
+    pub fn step(&mut self, h: f64) {
+        let n = T::State::LEN;
+        let before = self.state[n];
+        let mut y = std::mem::take(&mut self.state);
+        let mut integrator = std::mem::replace(&mut self.integrator, Rk4::new(0));
+        integrator.step(&RigSystem { rig: self }, self.time, h, &mut y);
+        self.integrator = integrator;
+        self.state = y;
+        self.time += h;
+        if self.state.iter().any(|v| !v.is_finite()) {
+            if self.warnings.is_empty() {
+                self.warnings
+                    .push(format!("rig state became non-finite at t = {:.6} s; state reset to rest", self.time));
+            }
+            self.initialise().ok();
+            return;
+        }
+        if self.config.spin == Spin::Free {
+            self.update_brake_lock(before, h);
+        }
+    }
+
+    fn update_brake_lock(&mut self, before: f64, h: f64) {
+        let n = T::State::LEN;
+        let t = self.time;
+        let capacity = self.config.brake_torque_nm.at(t);
+        if self.locked {
+            let input = self.input();
+            let ts = self.tire.evaluate(&T::State::unpack(&self.state[..n]), &input);
+            if capacity <= 0.0 || self.spin_torque(t, &input, &ts.1).abs() > capacity {
+                self.locked = false;
+            }
+            self.state[n] = 0.0;
+        } else if capacity > 0.0 {
+            let now = self.state[n];
+            // The spin crossed zero, or would within a step of full brake deceleration.
+            let threshold = capacity * h / self.spin_inertia;
+            if now * before <= 0.0 || now.abs() < threshold {
+                self.state[n] = 0.0;
+                self.locked = true;
+                let input = self.input();
+                let ts = self.tire.evaluate(&T::State::unpack(&self.state[..n]), &input);
+                if self.spin_torque(t, &input, &ts.1).abs() > capacity {
+                    self.locked = false;
+                    self.state[n] = now;
+                }
+            }
+        }
+    }
+
+    /// Replace the effective road plane used from the next step on.
+    pub fn set_plane(&mut self, plane: EffectivePlane) {
+        self.plane = plane;
+    }
+
+    /// Simulated time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The tyre model.
+    pub fn tire(&self) -> &T {
+        &self.tire
+    }
+
+    /// The tyre's state now.
+    pub fn tire_state(&self) -> T::State {
+        T::State::unpack(&self.state[..T::State::LEN])
+    }
+
+    /// Rim spin rate Ω [rad/s].
+    pub fn omega(&self) -> f64 {
+        self.input().omega_rim
+    }
+
+    /// True while the brake holds the rim at rest.
+    pub fn is_locked(&self) -> bool {
+        self.locked
+    }
+
+    /// Wheel-centre position in E [m] (x is the distance travelled over the road).
+    pub fn wheel_centre(&self) -> Vec3 {
+        self.input().p_EC_E
+    }
+
+    /// Tyre output at the current state.
+    pub fn output(&self) -> TireOutput {
+        let input = self.input();
+        self.tire.evaluate(&self.tire_state(), &input).1
+    }
+
+    /// Warnings collected so far (recorded in the results, never printed).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The packed state and its derivative function, for linearisation: the tyre's state
+    /// then Ω, z, vz, x. Schedules and plane are taken at the current time.
+    pub fn packed_state(&self) -> &[f64] {
+        &self.state
+    }
+
+    /// Time derivative of a packed state at the current time and plane.
+    pub fn derivative_of(&self, y: &[f64], dy: &mut [f64]) {
+        RigSystem { rig: self }.derivative(self.time, y, dy);
+    }
+
+    /// Overwrite the packed state (same layout as [`Self::packed_state`]).
+    pub fn set_packed_state(&mut self, y: &[f64]) {
+        self.state.copy_from_slice(y);
+    }
+
+    /// Channels recorded by [`Self::sample`], in order.
+    pub fn channels(&self) -> Vec<Channel> {
+        let mut c: Vec<Channel> = [
+            ("fx", "N"),
+            ("fy", "N"),
+            ("fz", "N"),
+            ("mx", "N m"),
+            ("my", "N m"),
+            ("mz", "N m"),
+            ("omega", "rad/s"),
+            ("contact.fx", "N"),
+            ("contact.fy", "N"),
+            ("contact.fz", "N"),
+            ("contact.mx", "N m"),
+            ("contact.my", "N m"),
+            ("contact.mz", "N m"),
+            ("kappa", "-"),
+            ("alpha", "rad"),
+            ("gamma", "rad"),
+            ("vx", "m/s"),
+            ("a", "m"),
+            ("b", "m"),
+            ("re", "m"),
+            ("rl", "m"),
+            ("axle.x", "m"),
+            ("axle.z", "m"),
+            ("brake_locked", "-"),
+        ]
+        .iter()
+        .map(|(n, u)| Channel::new(*n, u))
+        .collect();
+        for (n, u) in [
+            ("belt.x", "m"),
+            ("belt.y", "m"),
+            ("belt.z", "m"),
+            ("belt.camber", "rad"),
+            ("belt.windup", "rad"),
+            ("belt.yaw", "rad"),
+            ("contact.x", "m"),
+            ("contact.y", "m"),
+            ("contact.yaw", "rad"),
+        ] {
+            c.push(Channel::new(format!("deflection.{n}"), u));
+        }
+        c
+    }
+
+    /// Write the current values of [`Self::channels`] into `out`. Hub forces and moments
+    /// are those of the tyre on the rim in the carrier frame C (ISO-C).
+    pub fn sample(&self, out: &mut [f64]) {
+        let input = self.input();
+        let o = self.tire.evaluate(&self.tire_state(), &input).1;
+        let rt = input.r_EC.inverse();
+        let f = rt * o.f_hub_E;
+        let m = rt * o.m_hub_E;
+        let k = &o.contact;
+        let head = [
+            f.x,
+            f.y,
+            f.z,
+            m.x,
+            m.y,
+            m.z,
+            input.omega_rim,
+            k.fx,
+            k.fy,
+            k.fz,
+            k.mx,
+            k.my,
+            k.mz,
+            k.kappa,
+            k.alpha,
+            k.gamma,
+            k.vx,
+            k.a,
+            k.b,
+            k.re,
+            k.rl,
+            input.p_EC_E.x,
+            input.p_EC_E.z,
+            if self.locked { 1.0 } else { 0.0 },
+        ];
+        out[..head.len()].copy_from_slice(&head);
+        out[head.len()..head.len() + 6].copy_from_slice(&o.belt_deflection);
+        out[head.len() + 6..head.len() + 9].copy_from_slice(&o.contact_deflection);
+    }
+}
+
+impl<T: Tire> System for RigSystem<'_, T> {
+    fn len(&self) -> usize {
+        T::State::LEN + RIG_STATES
+    }
+
+    fn derivative(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let rig = self.rig;
+        let n = T::State::LEN;
+        let input = rig.input_of(t, y);
+        let (ds, out) = rig.tire.evaluate(&T::State::unpack(&y[..n]), &input);
+        ds.pack(&mut dy[..n]);
+        dy[n] = match rig.config.spin {
+            Spin::Driven => 0.0,
+            Spin::Free if rig.locked => 0.0,
+            Spin::Free => {
+                let omega = y[n];
+                let brake = rig.config.brake_torque_nm.at(t) * -omega.signum() * f64::from(omega != 0.0);
+                (rig.spin_torque(t, &input, &out) + brake) / rig.spin_inertia
+            }
+        };
+        match &rig.support {
+            AxleSupport::Load(fz) => {
+                dy[n + 1] = y[n + 2];
+                dy[n + 2] = (out.f_hub_E.z - fz.at(t)) / rig.config.axle_mass_kg;
+            }
+            AxleSupport::Height(_) => {
+                dy[n + 1] = 0.0;
+                dy[n + 2] = 0.0;
+            }
+        }
+        dy[n + 3] = input.v_EC_E.x;
+    }
+}
