@@ -10,6 +10,7 @@ pub mod driveline;
 pub mod error;
 pub mod linear;
 pub mod maneuver;
+pub mod modes;
 pub mod params;
 pub mod steering;
 pub mod suspension;

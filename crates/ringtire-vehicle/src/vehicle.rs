@@ -517,6 +517,18 @@ impl<T: Tire> Vehicle<T> {
         std::array::from_fn(|i| self.tire_input(i, &self.state, planes[i], [0.0; 2]))
     }
 
+    pub(crate) fn state_mut(&mut self) -> &mut ChassisState {
+        &mut self.state
+    }
+
+    /// Vertical acceleration in E [m/s²], pitch acceleration [rad/s²] and travel
+    /// accelerations [m/s²] at the current state (for the ride linearisation).
+    pub(crate) fn ride_accelerations(&mut self, planes: &[EffectivePlane; 4]) -> (f64, f64, [f64; 4]) {
+        let ev = self.evaluate(planes, 1e-3);
+        let a_E = self.state.q_EB * (ev.body_accel + self.state.w_B.cross(&self.state.v_B));
+        (a_E.z, ev.body_ang_accel.y, ev.travel_accel)
+    }
+
     pub(crate) fn corner(&self, i: usize) -> &Corner {
         &self.corners[i]
     }

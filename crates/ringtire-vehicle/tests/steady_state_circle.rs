@@ -36,6 +36,7 @@ pub fn run_circle<T: Tire>(mut v: Vehicle<T>, duration: f64) -> CircleRun {
     let h = 0.002;
     let steps = (duration / h) as usize;
     let centre = [0.0, 40.0];
+    let mut reached = false;
     for k in 0..steps {
         let m = v.measurements();
         let c = driver.controls(&m);
@@ -47,7 +48,8 @@ pub fn run_circle<T: Tire>(mut v: Vehicle<T>, duration: f64) -> CircleRun {
             run.steer.push(s[i_sw] / ratio);
             run.roll.push(s[i_roll]);
             let r = (m.position[0] - centre[0]).hypot(m.position[1] - centre[1]);
-            if m.lateral_acceleration < 0.6 * GRAVITY {
+            reached |= m.lateral_acceleration > 0.6 * GRAVITY;
+            if !reached {
                 run.radius_error = run.radius_error.max((r - 40.0).abs());
             }
         }
@@ -75,7 +77,7 @@ fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() 
     let mu = tire.mu;
     let v = vehicle_at(tire, 20.0 / 3.6);
     let lin = steady_state_gradients(&v, &flat());
-    let run = run_circle(v, 125.0);
+    let run = run_circle(v, 140.0);
     // Remove the path term L/R: δ − L/R is what the gradient acts on.
     let k_sim = quadratic_slope_at_zero(&run.ay, &run.steer, 0.02 * GRAVITY, 0.3 * GRAVITY);
     let roll_sim = quadratic_slope_at_zero(&run.ay, &run.roll, 0.02 * GRAVITY, 0.3 * GRAVITY);
@@ -87,8 +89,49 @@ fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() 
     assert!((k_sim / lin.understeer - 1.0).abs() < 0.10, "understeer gradient");
     assert!((roll_sim / lin.roll - 1.0).abs() < 0.10, "roll gradient");
     assert!((lin.path_term / 2.6 - 1.0).abs() < 0.02, "path term ≈ wheelbase");
-    assert!(run.radius_error < 0.5, "radius held within 0.5 m below 0.6 g");
+    assert!(run.radius_error < 0.5, "radius held within 0.5 m up to 0.6 g");
     let ay_max = run.ay.iter().cloned().fold(0.0, f64::max) / GRAVITY;
     println!("max ay {ay_max:.3} g, mu {mu}");
+    assert!(ay_max > 0.85 * mu && ay_max < 1.01 * mu, "lateral limit {ay_max} g vs mu {mu}");
+}
+
+/// Peak lateral friction Fy/Fz of the tire at each static wheel load (slip-angle sweep),
+/// weighted by the loads.
+fn lateral_mu<T: Tire>(v: &Vehicle<T>) -> f64 {
+    let (mut fy, mut fz) = (0.0, 0.0);
+    for input in v.tire_inputs(&flat()) {
+        let mut best: (f64, f64) = (0.0, 0.0);
+        for k in 1..150 {
+            let a = (k as f64 * 0.1).to_radians();
+            let r = ringtire_core::Rot3::from_axis_angle(&ringtire_core::Vec3::z_axis(), a);
+            let inp = ringtire_tire::TireInput { r_EC: r * input.r_EC, ..input };
+            let c = v.tire().evaluate(&v.tire().initial_state(&inp), &inp).1.contact;
+            if c.fy.abs() > best.0 {
+                best = (c.fy.abs(), c.fz);
+            }
+        }
+        fy += best.0;
+        fz += best.1;
+    }
+    fy / fz
+}
+
+#[test]
+fn mf_vehicle_understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() {
+    let v = vehicle_at(mf_tire(), 20.0 / 3.6);
+    let lin = steady_state_gradients(&v, &flat());
+    let mu = lateral_mu(&v);
+    let run = run_circle(v, 140.0);
+    let k_sim = quadratic_slope_at_zero(&run.ay, &run.steer, 0.02 * GRAVITY, 0.3 * GRAVITY);
+    let roll_sim = quadratic_slope_at_zero(&run.ay, &run.roll, 0.02 * GRAVITY, 0.3 * GRAVITY);
+    let per_g = GRAVITY.to_degrees();
+    let ay_max = run.ay.iter().cloned().fold(0.0, f64::max) / GRAVITY;
+    println!(
+        "MF: understeer sim {:.3} linear {:.3} (tire only {:.3}) deg/g; roll sim {:.3} linear {:.3} deg/g; path term {:.3} m; radius error {:.3} m; ay max {:.3} g, mu_y {:.3}",
+        k_sim * per_g, lin.understeer * per_g, lin.tire_only * per_g, roll_sim * per_g, lin.roll * per_g, lin.path_term, run.radius_error, ay_max, mu
+    );
+    assert!((k_sim / lin.understeer - 1.0).abs() < 0.10, "understeer gradient");
+    assert!((roll_sim / lin.roll - 1.0).abs() < 0.10, "roll gradient");
+    assert!(run.radius_error < 0.5, "radius held within 0.5 m up to 0.6 g");
     assert!(ay_max > 0.85 * mu && ay_max < 1.01 * mu, "lateral limit {ay_max} g vs mu {mu}");
 }

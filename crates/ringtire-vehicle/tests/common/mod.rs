@@ -86,3 +86,9 @@ pub fn vehicle_at<T: Tire>(tire: T, speed: f64) -> Vehicle<T> {
 pub fn channel<T: Tire>(v: &Vehicle<T>, name: &str) -> usize {
     v.channels().iter().position(|c| c.name == name).unwrap_or_else(|| panic!("no channel {name}"))
 }
+
+/// The steady-state Magic Formula tire of the TNO 205/60R15 property file.
+pub fn mf_tire() -> ringtire_tire::MfSteady {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/tir/TNO_car205_60R15.tir");
+    ringtire_tire::MfSteady::new(ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).expect("TNO .tir"))
+}
