@@ -5,26 +5,34 @@ use std::time::Instant;
 
 use crate::{MagicFormula, MfInput};
 
-/// The MFeval sample MF 6.2 tyre, embedded so the benchmark needs no file.
+/// The MFeval sample MF 6.2 tyre (every term active), embedded so the benchmark needs no file.
 const BENCH_TIR: &str = include_str!("../../../data/tir/MagicFormula62_Paramerters.tir");
 
-/// Full combined-slip evaluations (Fx, Fy, Mz, Mx, My) per second on one core, measured
-/// for about 1.5 s over a sweep of load, slip, slip angle and camber.
+/// CPU time consumed by the calling thread [s], where Linux reports it
+/// (`/proc/thread-self/schedstat`, ns on CPU).
+fn thread_cpu_s() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+/// Full combined-slip evaluations (Fx, Fy, Mz, Mx, My with their combined-slip weights)
+/// per second on one core, over a sweep of load, slip, slip angle and camber, measured for
+/// about 1.5 s. The rate is per second of CPU time of the measuring thread where the OS
+/// reports it (so other processes sharing the core do not lower it), else per wall second.
 pub fn mf_evals_per_s() -> f64 {
     let tyre = MagicFormula::from_tir_str(BENCH_TIR, "MagicFormula62_Paramerters.tir")
         .expect("embedded file parses");
     let inputs: Vec<MfInput> = (0..1024)
         .map(|i| {
-            let f = i as f64 / 1024.0;
-            MfInput::new(1000.0 + 7000.0 * f, 16.7)
-                .with_slip(
-                    -0.3 + 0.6 * ((i * 7) % 1024) as f64 / 1024.0,
-                    -0.2 + 0.4 * ((i * 13) % 1024) as f64 / 1024.0,
-                )
-                .with_camber(-0.06 + 0.12 * ((i * 29) % 1024) as f64 / 1024.0)
+            let f = |m: usize| ((i * m) % 1024) as f64 / 1024.0;
+            MfInput::new(1000.0 + 7000.0 * f(1), 16.7)
+                .with_slip(-0.3 + 0.6 * f(7), -0.2 + 0.4 * f(13))
+                .with_camber(-0.06 + 0.12 * f(29))
         })
         .collect();
     let start = Instant::now();
+    let cpu0 = thread_cpu_s();
     let mut n = 0u64;
     let mut sink = 0.0;
     while start.elapsed().as_secs_f64() < 1.5 {
@@ -35,5 +43,10 @@ pub fn mf_evals_per_s() -> f64 {
         n += inputs.len() as u64;
     }
     black_box(sink);
-    n as f64 / start.elapsed().as_secs_f64()
+    let wall = start.elapsed().as_secs_f64();
+    let seconds = match (cpu0, thread_cpu_s()) {
+        (Some(a), Some(b)) if b > a => b - a,
+        _ => wall,
+    };
+    n as f64 / seconds
 }

@@ -10,7 +10,7 @@ type Figure = (&'static str, f64);
 
 /// Every canonical figure, in the contract's order.
 fn measure() -> Vec<Figure> {
-    Vec::new()
+    vec![("mf_evals_per_s", ringtire_mf::bench::mf_evals_per_s())]
 }
 
 pub fn run(json: bool) -> CliResult {
