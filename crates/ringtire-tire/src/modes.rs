@@ -226,16 +226,17 @@ fn rig_config(speed_kmh: f64) -> RigConfig {
     }
 }
 
-/// Modes of the belt alone: tyre off the road, rim held fixed and not spinning. With
-/// the FREQ_* reading of `docs/rigid-ring.md` these are the .tir's FREQ_* (damped by
-/// DAMP_*).
-pub fn held_rim_modes(tire: &RigidRing) -> Result<Vec<Mode>, TireError> {
+/// Modes of the belt alone: tyre off the road, rim held fixed in space but spinning at
+/// `omega_rim` [rad/s]. At rest, with the FREQ_* reading of `docs/rigid-ring.md`, these
+/// are the .tir's FREQ_* (damped by DAMP_*); spinning, the camber and yaw modes split
+/// into the gyroscopic whirl pair.
+pub fn held_rim_modes(tire: &RigidRing, omega_rim: f64) -> Result<Vec<Mode>, TireError> {
     let input = TireInput {
         p_EC_E: Vec3::new(0.0, 0.0, 10.0),
         v_EC_E: Vec3::zeros(),
         r_EC: ringtire_core::Rot3::identity(),
         w_EC_E: Vec3::zeros(),
-        omega_rim: 0.0,
+        omega_rim,
         plane: EffectivePlane::level(0.0),
         pressure: 0.0,
     };

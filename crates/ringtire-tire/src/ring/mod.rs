@@ -78,9 +78,14 @@ pub(crate) struct LaggedForces {
 }
 
 /// Evaluate the MF (built with limits off) at lagged slips. `vx` is the contact
-/// point's forward speed; the MF sees at least VXLOW so that its low-speed reductions
-/// (meant for steady-state slip, which is undefined at rest) stay off: at low speed the
-/// relaxation equations themselves keep the slips finite.
+/// point's forward speed. The MF always sees a forward speed of at least VXLOW: its
+/// low-speed reductions are meant for steady-state slip (undefined at rest; here the
+/// relaxation equations keep the slips finite), and its backward-speed sign flips
+/// (MFeval) would switch the forces discontinuously at Vx = 0. The lagged slips are
+/// defined with |Vx| (κ' → −Vsx/|Vx|, α' → Vsy/|Vx|), so Fx and Fy oppose the slip in
+/// either direction as they are; what does depend on the direction of travel, the
+/// pneumatic trail and the rolling resistance, is scaled by s = clamp(Vx/VXLOW, −1, 1):
+/// the trail moment −t·Fy and My reverse with the travel and vanish at rest.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn lagged_forces(
     mf: &MagicFormula,
@@ -98,38 +103,38 @@ pub(crate) fn lagged_forces(
     if fz <= 0.0 {
         return LaggedForces::default();
     }
-    let vx_mf = if vx < 0.0 { -vx.abs().max(vxlow) } else { vx.max(vxlow) };
     let input = MfInput {
         fz: fz.min(lim.fz_max),
         kappa: kappa.clamp(lim.kappa.0, lim.kappa.1),
         alpha: alpha.clamp(lim.alpha.0, lim.alpha.1),
         gamma: gamma.clamp(lim.gamma.0, lim.gamma.1),
         phit: 0.0,
-        vx: vx_mf,
+        vx: vx.abs().max(vxlow),
         p: Some(pressure),
-        omega: Some(omega),
+        omega: Some(omega.abs()),
     };
     let f = mf.forces(&input);
     // seed Eq. (10): the trail and residual moment use the trail slip α_t'.
     let trail_alpha = alpha_trail.clamp(lim.alpha.0, lim.alpha.1);
-    let mz = if (trail_alpha - input.alpha).abs() > 1e-9 {
+    let (t, mzr) = if (trail_alpha - input.alpha).abs() > 1e-9 {
         let ft = mf.forces(&MfInput {
             alpha: trail_alpha,
             ..input
         });
-        // Mz = −t·Fy + Mzr + s·Fx: swap t and Mzr for their trail-slip values.
-        f.mz + (f.t - ft.t) * f.fy + (ft.mzr - f.mzr)
+        (ft.t, ft.mzr)
     } else {
-        f.mz
+        (f.t, f.mzr)
     };
-    // DEVIATION: rolling resistance faded linearly to zero below VXLOW so that a wheel
-    // at rest feels no torque from it (MF My keeps its sign for any Vx ≠ 0).
-    let fade = (vx.abs() / vxlow).min(1.0);
+    // Mz = −t·Fy + Mzr + s·Fx [P2012 (4.E71)]: the MF's value with t and Mzr swapped for
+    // their trail-slip values and the trail term scaled by the direction of travel.
+    // DEVIATION: direction scaling and rolling-resistance fade (see above).
+    let direction = (vx / vxlow).clamp(-1.0, 1.0);
+    let mz = f.mz + f.t * f.fy - direction * t * f.fy + (mzr - f.mzr);
     LaggedForces {
         fx: f.fx,
         fy: f.fy,
         mx: f.mx,
-        my: f.my * fade,
+        my: f.my * direction,
         mz,
         kxk: f.kxk,
         kya: f.kya,
@@ -349,11 +354,12 @@ impl Tire for RigidRing {
         let d_E = r * s.belt_offset;
         let p_b = input.p_EC_E + d_E;
         let phi = s.belt_rotation;
-        let e_yb = (r * Vec3::new(-phi.z, 1.0, phi.x)).normalize();
+        let e_yb_c = Vec3::new(-phi.z, 1.0, phi.x).normalize();
+        let e_yb = r * e_yb_c;
         let d_rate = rt * (s.belt_velocity - input.v_EC_E - input.w_EC_E.cross(&d_E));
         // The rim spins about C y, the belt about its own (tilted) axis: the relative
-        // small-angle rates take the rim's spin off along the belt's axis (−ψ, 1, γ).
-        let phi_rate = rt * (s.belt_rate - input.w_EC_E) - Vec3::new(-phi.z, 1.0, phi.x) * input.omega_rim;
+        // small-angle rates take the rim's spin off along the belt's unit axis ∝ (−ψ, 1, γ).
+        let phi_rate = rt * (s.belt_rate - input.w_EC_E) - e_yb_c * input.omega_rim;
         // Sidewall springs and dampers, force and moment on the belt, frame C.
         let f_sw = -(Vec3::new(p.c_bx, p.c_by, p.c_bz).component_mul(&s.belt_offset)
             + Vec3::new(p.k_bx, p.k_by, p.k_bz).component_mul(&d_rate));
@@ -443,7 +449,10 @@ impl Tire for RigidRing {
         // projection; the force point here is shifted by the sidewall's lateral
         // deflection y_rst = Fy/c_by (the residual and camber compliances do not move it).
         let y_rst = fsy / p.c_by;
-        let msz = mfo.mz * mu + y_rst * fsx;
+        // DEVIATION: likewise the longitudinal sidewall deflection x_rst = Fx/c_bx moves
+        // it forward, so Fy's moment about that point is taken off Mz.
+        let x_rst = fsx / p.c_bx;
+        let msz = mfo.mz * mu + y_rst * fsx - x_rst * fsy;
         let msx = mfo.mx * mu - y_rst * fz;
         let msy = mfo.my * mu;
 
@@ -461,8 +470,11 @@ impl Tire for RigidRing {
         let speed = vcx.abs();
         let (dkappa, dalpha, dalpha_t, dgamma) = if in_contact {
             let psi_st = msz * (1.0 / p.c_bpsi + 1.0 / p.c_rpsi);
+            // DEVIATION: the static yaw deflection also turns the patch's x axis, which
+            // adds ψ_st·Vcy to its longitudinal slip; it is inside the measured MF as
+            // well, so it is taken off here as seed Eq. (9) does for α'.
             (
-                (-v_csx - speed * s.kappa) / sigma_c,
+                (-(v_csx - psi_st * vcy) - speed * s.kappa) / sigma_c,
                 (v_csy + vcx * psi_st - speed * s.alpha) / sigma_c,
                 speed * (s.alpha - s.alpha_trail) / sigma_t,
                 speed * (geo.gamma - s.gamma) / sigma_g,
@@ -523,9 +535,9 @@ impl Tire for RigidRing {
                 fx: fsx,
                 fy: fsy,
                 fz: fz + f_bottom,
-                mx: msx,
+                mx: mfo.mx * mu,
                 my: msy,
-                mz: msz,
+                mz: mfo.mz * mu,
                 kappa: s.kappa,
                 alpha: s.alpha,
                 gamma: geo.gamma,

@@ -1,0 +1,258 @@
+//! Validation of the rigid-ring tyre on the fixed-axle rig against the .tir's own
+//! figures, the steady-state Magic Formula and the seed paper's modes
+//! (`docs/validation/rigid-ring.md` lists every check with its source and tolerance).
+
+use ringtire_core::{OdeState, Rk4, Rot3, System, Vec3};
+use ringtire_mf::{MagicFormula, MfInput};
+use ringtire_tire::modes::{Mode, held_rim_modes, rolling_modes};
+use ringtire_tire::ring::RingState;
+use ringtire_tire::{EffectivePlane, Rig, RigConfig, RigidRing, RingOverrides, Tire, TireInput};
+
+const TIR: &str = "../../data/tir/TNO_car205_60R15.tir";
+
+fn mf() -> MagicFormula {
+    MagicFormula::from_file(TIR.as_ref()).expect("TNO tir parses")
+}
+
+fn ring() -> RigidRing {
+    RigidRing::new(mf(), &RingOverrides::default()).expect("ring parameters")
+}
+
+fn rig(toml_text: &str) -> Rig<RigidRing> {
+    let cfg: RigConfig = toml::from_str(toml_text).expect("rig toml");
+    Rig::new(ring(), cfg, EffectivePlane::level(0.0)).expect("rig")
+}
+
+/// Channel index by name.
+fn idx(rig: &Rig<RigidRing>, name: &str) -> usize {
+    rig.channels().iter().position(|c| c.name == name).expect(name)
+}
+
+/// Run `rig` for `duration` at step `h`, sampling every step.
+fn run(rig: &mut Rig<RigidRing>, duration: f64, h: f64) -> Vec<Vec<f64>> {
+    let n = rig.channels().len();
+    let steps = (duration / h).round() as usize;
+    let mut rows = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        rig.step(h);
+        let mut row = vec![0.0; n];
+        rig.sample(&mut row);
+        rows.push(row);
+    }
+    rows
+}
+
+fn first<'a>(modes: &'a [Mode], name: &str) -> &'a Mode {
+    modes.iter().find(|m| m.name == name).unwrap_or_else(|| panic!("no {name} mode in {modes:?}"))
+}
+
+#[test]
+fn held_rim_belt_modes_are_the_tir_frequencies() {
+    // .tir [STRUCTURAL]: FREQ_LONG 76.63 (fore/aft and vertical), FREQ_LAT 41.47,
+    // FREQ_YAW 53.46 (yaw and camber), FREQ_WINDUP 67.73 Hz, with DAMP_* ratios.
+    let modes = held_rim_modes(&ring(), 0.0).unwrap();
+    let natural = |m: &Mode| m.frequency_hz / (1.0 - m.damping_ratio.powi(2)).sqrt();
+    for (name, f, zeta) in [
+        ("longitudinal", 76.63, 0.04881),
+        ("vertical", 76.63, 0.04881),
+        ("lateral", 41.47, 0.005),
+        ("camber", 53.46, 0.1),
+        ("yaw", 53.46, 0.1),
+        ("anti_phase_rotation", 67.73, 0.05157),
+    ] {
+        let m = first(&modes, name);
+        assert!((natural(m) / f - 1.0).abs() < 1e-3, "{name}: {m:?}");
+        assert!((m.damping_ratio - zeta).abs() < 1e-4, "{name}: {m:?}");
+    }
+}
+
+#[test]
+fn rolling_modes_match_the_seed_paper_within_ten_percent() {
+    // Seed paper, section "Tire Model Validation": 205/60R15 at Fz 4000 N, 39 km/h.
+    let modes = rolling_modes(ring(), 4000.0, 39.0).unwrap();
+    for (name, f) in [
+        ("in_phase_rotation", 35.0),
+        ("camber", 43.0),
+        ("yaw", 51.0),
+        ("vertical", 78.0),
+        ("anti_phase_rotation", 86.0),
+    ] {
+        let m = first(&modes, name);
+        assert!((m.frequency_hz / f - 1.0).abs() < 0.10, "{name}: {m:?} vs {f} Hz");
+        assert!(m.damping_ratio > 0.0 && m.damping_ratio < 1.0, "{name}: {m:?}");
+    }
+}
+
+#[test]
+fn spinning_free_belt_splits_into_the_gyroscopic_whirl_pair() {
+    // Axisymmetric rotor on isotropic tilt springs: ω² − (I_by·Ω/I_bx)·ω − c_bγ/I_bx = 0
+    // (literature.md §3.6.2 item 1), BELT_IXX 0.3519, BELT_IYY 0.4889, FREQ_YAW 53.46 Hz.
+    let tire = ring();
+    let p = *tire.params();
+    let omega = 35.6;
+    let b = p.belt_iyy * omega / p.belt_ixx;
+    let w0 = (p.c_bgamma / p.belt_ixx).sqrt();
+    let (lo, hi) = (
+        (-b + (b * b + 4.0 * w0 * w0).sqrt()) / 2.0,
+        (b + (b * b + 4.0 * w0 * w0).sqrt()) / 2.0,
+    );
+    let modes = held_rim_modes(&tire, omega).unwrap();
+    let tilt: Vec<&Mode> = modes.iter().filter(|m| m.name == "camber" || m.name == "yaw").collect();
+    assert_eq!(tilt.len(), 2, "{modes:?}");
+    let natural = |m: &Mode| m.frequency_hz / (1.0 - m.damping_ratio.powi(2)).sqrt() * std::f64::consts::TAU;
+    assert!((natural(tilt[0]) / lo - 1.0).abs() < 0.01, "{:?} vs {lo}", tilt[0]);
+    assert!((natural(tilt[1]) / hi - 1.0).abs() < 0.01, "{:?} vs {hi}", tilt[1]);
+}
+
+#[test]
+fn camber_yaw_split_grows_with_speed() {
+    // Seed paper: "the split in yaw and camber occurs with the increase in velocity due
+    // to gyroscopic coupling".
+    let split = |v: f64| {
+        let modes = rolling_modes(ring(), 4000.0, v).unwrap();
+        first(&modes, "yaw").frequency_hz - first(&modes, "camber").frequency_hz
+    };
+    // From the paper's 39 km/h up; below it the split stays near its standstill value
+    // (docs/validation/rigid-ring.md).
+    let s: Vec<f64> = [39.0, 70.0, 100.0, 140.0].iter().map(|&v| split(v)).collect();
+    assert!(s.windows(2).all(|w| w[1] > w[0]), "split {s:?} Hz");
+}
+
+/// The tyre alone at standstill, rim locked, wheel centre held at `p` with orientation
+/// `r`: integrate to rest and return the hub force and moment (E).
+fn static_wrench(tire: &RigidRing, start: &RingState, p: Vec3, r: Rot3) -> (Vec3, Vec3, RingState) {
+    let input = TireInput {
+        p_EC_E: p,
+        v_EC_E: Vec3::zeros(),
+        r_EC: r,
+        w_EC_E: Vec3::zeros(),
+        omega_rim: 0.0,
+        plane: EffectivePlane::level(0.0),
+        pressure: 0.0,
+    };
+    struct Sys<'a>(&'a RigidRing, TireInput);
+    impl System for Sys<'_> {
+        fn len(&self) -> usize {
+            RingState::LEN
+        }
+        fn derivative(&self, _t: f64, x: &[f64], dx: &mut [f64]) {
+            self.0.evaluate(&RingState::unpack(x), &self.1).0.pack(dx);
+        }
+    }
+    let sys = Sys(tire, input);
+    let mut x = vec![0.0; RingState::LEN];
+    start.pack(&mut x);
+    let mut rk = Rk4::new(RingState::LEN);
+    let h = 2e-4;
+    for i in 0..10_000 {
+        rk.step(&sys, i as f64 * h, h, &mut x);
+    }
+    let s = RingState::unpack(&x);
+    let out = tire.evaluate(&s, &input).1;
+    (out.f_hub_E, out.m_hub_E, s)
+}
+
+#[test]
+fn static_stiffnesses_equal_the_tir_values() {
+    // .tir: LONGITUDINAL_STIFFNESS 381913.4 N/m, LATERAL_STIFFNESS 157632.5 N/m,
+    // YAW_STIFFNESS 5000 N m/rad, VERTICAL_STIFFNESS 209651.5 N/m, all at FNOMIN 4000 N.
+    let tire = ring();
+    // Height that carries 4000 N at rest.
+    let at = |z: f64| {
+        let input = TireInput {
+            p_EC_E: Vec3::new(0.0, 0.0, z),
+            v_EC_E: Vec3::zeros(),
+            r_EC: Rot3::identity(),
+            w_EC_E: Vec3::zeros(),
+            omega_rim: 0.0,
+            plane: EffectivePlane::level(0.0),
+            pressure: 0.0,
+        };
+        let s = tire.initial_state(&input);
+        (tire.evaluate(&s, &input).1.f_hub_E.z, s)
+    };
+    let (mut lo, mut hi) = (0.25, 0.32);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if at(mid).0 > 4000.0 { lo = mid } else { hi = mid }
+    }
+    let z0 = 0.5 * (lo + hi);
+    let s0 = at(z0).1;
+    let base = Vec3::new(0.0, 0.0, z0);
+    let (f0, m0, s_eq) = static_wrench(&tire, &s0, base, Rot3::identity());
+    // Move the rim; the belt stays where it is in space, so the sidewall, the residual
+    // springs and the tread (through the slip states) all take up the displacement.
+    let moved = |dp: Vec3, dpsi: f64| {
+        let mut s = s_eq;
+        s.belt_offset -= dp;
+        s.belt_rotation.z -= dpsi;
+        static_wrench(&tire, &s, base + dp, Rot3::from_axis_angle(&Vec3::z_axis(), dpsi))
+    };
+    let d = 1e-4;
+    let (fx, _, _) = moved(Vec3::new(d, 0.0, 0.0), 0.0);
+    let (fy, _, _) = moved(Vec3::new(0.0, d, 0.0), 0.0);
+    let (_, mz, _) = moved(Vec3::zeros(), 1e-3);
+    let (fzp, _, _) = moved(Vec3::new(0.0, 0.0, -d), 0.0);
+    let (fzm, _, _) = moved(Vec3::new(0.0, 0.0, d), 0.0);
+    // The tyre's force on the rim opposes the displacement.
+    let cx = -(fx.x - f0.x) / d;
+    let cy = -(fy.y - f0.y) / d;
+    let cpsi = -(mz.z - m0.z) / 1e-3;
+    let cz = (fzp.z - fzm.z) / (2.0 * d);
+    for (name, got, want) in [
+        ("Cx", cx, 381_913.4),
+        ("Cy", cy, 157_632.5),
+        ("Cpsi", cpsi, 5000.0),
+        ("Cz", cz, 209_651.5),
+    ] {
+        assert!((got / want - 1.0).abs() < 0.02, "{name}: {got} vs {want}");
+    }
+}
+
+#[test]
+fn steady_rolling_converges_to_the_mf_steady_state() {
+    let mf = mf();
+    // Cornering at 3° and braking at about 4 % slip (driven rim), 4000 N, 39 km/h.
+    for (toml_text, label) in [
+        ("speed_kmh = 39.0\nfz_n = 4000.0\nslip_angle_deg = 3.0", "cornering"),
+        (
+            "speed_kmh = 39.0\nfz_n = 4000.0\nslip_angle_deg = 1.0\nspin = \"driven\"\nwheel_speed_rpm = 326.0",
+            "braking",
+        ),
+    ] {
+        let mut r = rig(toml_text);
+        let rows = run(&mut r, 1.5, 5e-4);
+        let last = rows.last().unwrap();
+        let (fz, vx, re, om) = (
+            last[idx(&r, "contact.fz")],
+            last[idx(&r, "vx")],
+            last[idx(&r, "re")],
+            last[idx(&r, "omega")],
+        );
+        let alpha = (last[idx(&r, "alpha")]).max(0.0);
+        let kappa = -(vx - re * om) / vx; // κ = −Vsx/|Vx|
+        let alpha_wheel = if label == "cornering" { 3f64.to_radians() } else { 1f64.to_radians() };
+        let o = mf.evaluate(&MfInput::new(fz, vx).with_slip(kappa, alpha_wheel)).forces;
+        let _ = alpha;
+        for (name, got, want) in [
+            ("fx", last[idx(&r, "contact.fx")], o.fx),
+            ("fy", last[idx(&r, "contact.fy")], o.fy),
+            ("mz", last[idx(&r, "contact.mz")], o.mz),
+            ("hub mz", last[idx(&r, "mz")], o.mz),
+            ("hub fx", last[idx(&r, "fx")], o.fx),
+            ("hub fy", last[idx(&r, "fy")], o.fy),
+        ] {
+            let scale = want.abs().max(0.01 * fz);
+            assert!(
+                (got - want).abs() < 0.005 * scale,
+                "{label} {name}: {got} vs MF {want} (kappa {kappa} state {}, alpha state {}, yaw {} {} mz {})",
+                last[idx(&r, "kappa")],
+                last[idx(&r, "alpha")],
+                last[idx(&r, "deflection.belt.yaw")],
+                last[idx(&r, "deflection.contact.yaw")],
+                last[idx(&r, "contact.mz")]
+            );
+        }
+    }
+}
+
