@@ -27,7 +27,9 @@ impl RoadContact {
         params: EnvelopeParams,
         half_width: f64,
     ) -> Result<Self, super::EnvelopeError> {
-        Ok(Self::Enveloping(Box::new(Enveloper::new(params, half_width)?)))
+        Ok(Self::Enveloping(Box::new(Enveloper::new(
+            params, half_width,
+        )?)))
     }
 
     /// The effective plane under the wheel at `pose`, with contact half-length `a` and

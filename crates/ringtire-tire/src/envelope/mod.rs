@@ -374,9 +374,9 @@ impl Enveloper {
         let fine = &self.fine;
         let node = self.nodes.slot_mut(n);
         let (mut sum, mut moment) = (0.0, 0.0);
-        for j in 0..nw {
+        let rows = self.row_max.iter().zip(&self.rows_y).enumerate();
+        for (j, (&slack, &y)) in rows {
             let mut best = fine.get(n, j);
-            let slack = self.row_max[j];
             for (d, &zl) in (1..=w).zip(&self.contour[1..]) {
                 if zl >= slack - best {
                     break;
@@ -386,7 +386,7 @@ impl Enveloper {
             }
             node[j] = best;
             sum += best;
-            moment += self.rows_y[j] * best;
+            moment += y * best;
         }
         node[nw] = sum;
         node[nw + 1] = moment;

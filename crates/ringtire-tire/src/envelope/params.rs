@@ -101,7 +101,12 @@ impl EnvelopeParams {
             if v.fract() == 0.0 && v >= min as f64 && v <= MAX_CAMS as f64 {
                 Ok(v as usize)
             } else {
-                Err(EnvelopeError::BadCount { key, value: v, min, max: MAX_CAMS })
+                Err(EnvelopeError::BadCount {
+                    key,
+                    value: v,
+                    min,
+                    max: MAX_CAMS,
+                })
             }
         };
         let p = Self {
