@@ -6,6 +6,7 @@
 //! road type also implements [`Road`] directly for generic hot paths.
 #![warn(missing_docs)]
 
+pub mod bench;
 pub mod config;
 pub mod crg;
 pub mod error;

@@ -161,7 +161,11 @@ impl TrackProfile {
                         (i, i + 1, f - i as f64)
                     }
                     Extension::Periodic => {
-                        let f = f.rem_euclid(n as f64);
+                        let f = if (0.0..n as f64).contains(&f) {
+                            f
+                        } else {
+                            f.rem_euclid(n as f64)
+                        };
                         let i = (f as usize).min(n - 1);
                         (
                             i,

@@ -148,6 +148,22 @@ fn compare(file: &Path, seed: u64, scale: usize, dir: &Path) -> Vec<String> {
             }
         }
     }
+    // the batch path searches with one history, like the oracle's sequential contact point
+    let (xy, seq): (Vec<(f64, f64)>, Vec<f64>) = pts
+        .iter()
+        .zip(&reference)
+        .filter(|(p, _)| p.0 == "xy")
+        .map(|(p, r)| ((p.1, p.2), if r[5].is_nan() { 0.0 } else { r[5] }))
+        .unzip();
+    let mut z = vec![0.0; xy.len()];
+    road.heights(&xy, &mut z);
+    for ((p, zb), zs) in xy.iter().zip(&z).zip(&seq) {
+        if !close(*zb, *zs) {
+            failures.push(format!(
+                "{name} heights batch at {p:?}: ours {zb}, pycrg sequential {zs}"
+            ));
+        }
+    }
     eprintln!(
         "{name}: {} points, max |Δ| = {:.1e} {:.1e} {:.1e}",
         pts.len(),

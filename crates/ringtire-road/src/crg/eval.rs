@@ -367,7 +367,6 @@ impl CrgRoad {
         let closed = self.closed.is_some();
         let mut index_min = 0usize;
         let mut found = false;
-        let mut dist2_min = 0.0;
         if let Some(h) = history.as_deref() {
             let close = HISTORY_CLOSE_M * HISTORY_CLOSE_M;
             let far = HISTORY_FAR_M * HISTORY_FAR_M;
@@ -381,23 +380,7 @@ impl CrgRoad {
             }
         }
         if !found {
-            let mut i = 0usize;
-            loop {
-                let dx = px - xs[i];
-                let dy = py - ys[i];
-                let d2 = dx * dx + dy * dy;
-                if d2 < dist2_min || i == 0 {
-                    index_min = i;
-                    dist2_min = d2;
-                }
-                if n > 10 && i < n - 10 {
-                    i += 10;
-                } else if i < n - 1 {
-                    i = n - 1;
-                } else {
-                    break;
-                }
-            }
+            index_min = self.coarse.nearest(xs, ys, px, py);
         }
         index_min = index_min.max(1);
         let mut t_dprod = 0.0;

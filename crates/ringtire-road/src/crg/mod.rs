@@ -8,6 +8,7 @@
 //! behaviour; no code was copied. Checked against PyPI `pycrg` 2.2.0 (which bundles the
 //! C library) in `tests/crg_pycrg.rs`.
 
+mod coarse;
 mod eval;
 pub mod parse;
 mod prepare;
@@ -82,9 +83,16 @@ pub struct CrgRoad {
     /// Closed-track utility range (u_min, u_max), if the ends may join.
     closed: Option<(f64, f64)>,
     options: Options,
+    /// Grid of the sampled reference-line points for the first search step.
+    coarse: coarse::CoarseIndex,
     /// Straight reference line: unit direction, for the O(1) (x, y) → (u, v) path.
     straight: Option<(f64, f64)>,
     friction: f64,
+}
+
+/// Prepares parsed CRG data (modifiers, or the library defaults, included).
+pub fn from_raw(raw: parse::RawCrg) -> CrgRoad {
+    prepare::build(raw)
 }
 
 impl CrgRoad {
@@ -101,6 +109,19 @@ impl CrgRoad {
         let mut raw = parse::read(path)?;
         raw.modifiers = modifiers;
         Ok(prepare::build(raw))
+    }
+
+    /// Makes the reference line straight (heading 0 along +x), for speed comparisons.
+    pub fn straighten_for_bench(&mut self) {
+        for (i, (x, y)) in self.x.iter_mut().zip(self.y.iter_mut()).enumerate() {
+            *x = i as f64 * self.du;
+            *y = 0.0;
+        }
+        self.phi = None;
+        (self.x_first, self.y_first, self.phi_first, self.phi_last) = (0.0, 0.0, 0.0, 0.0);
+        (self.x_last, self.y_last) = (self.x[self.x.len() - 1], 0.0);
+        self.straight = Some((1.0, 0.0));
+        self.coarse = coarse::CoarseIndex::new(&self.x, &self.y);
     }
 
     /// The same road with a friction scale [-].
@@ -162,5 +183,19 @@ impl Road for CrgRoad {
     #[inline]
     fn friction(&self, _x: f64, _y: f64) -> f64 {
         self.friction
+    }
+
+    /// Batch heights with one search history across the batch (the cams' samples lie
+    /// close together, so each search starts next to its answer). Equal to `height`
+    /// wherever (x, y) → (u, v) is unique; where a point is nearer to two parts of a
+    /// tightly curved reference line, the answer follows the previous point, as in an
+    /// OpenCRG contact point.
+    fn heights(&self, xy: &[(f64, f64)], z: &mut [f64]) {
+        let mut history = CrgHistory::default();
+        for (zi, &(x, y)) in z.iter_mut().zip(xy) {
+            let (u, v) = self.xy_to_uv_tracked(x, y, &mut history);
+            let h = self.uv_to_z(u, v);
+            *zi = if h.is_finite() { h } else { 0.0 };
+        }
     }
 }

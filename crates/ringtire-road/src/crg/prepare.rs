@@ -109,11 +109,13 @@ pub(super) fn build(mut raw: RawCrg) -> CrgRoad {
         closed: None,
         options: raw.options,
         straight: None,
+        coarse: super::coarse::CoarseIndex::new(&[0.0], &[0.0]),
         friction: 1.0,
     };
     transform(&mut road, &m, raw.z_first.is_some());
     road.closed = closed_track(&road);
     road.straight = straightness(&road);
+    road.coarse = super::coarse::CoarseIndex::new(&road.x, &road.y);
     road
 }
 
