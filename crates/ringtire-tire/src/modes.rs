@@ -221,6 +221,7 @@ fn rig_config(speed_kmh: f64) -> RigConfig {
         drum_radius_m: None,
         rim_inertia_kgm2: 0.2,
         axle_mass_kg: 30.0,
+        axle_damping_nspm: 1000.0,
         pressure_bar: None,
         friction: 1.0,
     }

@@ -256,3 +256,162 @@ fn steady_rolling_converges_to_the_mf_steady_state() {
     }
 }
 
+
+/// Distance travelled until `signal` first reaches 63.2 % of its change from `start` to
+/// its final value [m].
+fn relaxation_distance(signal: &[f64], times: &[f64], t_step: f64, speed: f64) -> f64 {
+    let i0 = times.iter().position(|&t| t >= t_step).unwrap();
+    let before = signal[i0.saturating_sub(1)];
+    let after = signal[signal.len() - 1];
+    let target = before + 0.632 * (after - before);
+    let k = (i0..signal.len())
+        .find(|&i| (signal[i] - target) * (after - before).signum() >= 0.0)
+        .unwrap();
+    // Linear interpolation between the samples around the crossing.
+    let (s0, s1) = (signal[k - 1], signal[k]);
+    let t_cross = times[k - 1] + (target - s0) / (s1 - s0) * (times[k] - times[k - 1]);
+    (t_cross - t_step) * speed
+}
+
+#[test]
+fn slip_angle_step_gives_the_mf_relaxation_length() {
+    // σy = Kyα/Cy of the MF at 4000 N [B2010 (19)] (0.338 m, literature.md §2.4).
+    let (sigma_x, sigma_y) = mf().relaxation_lengths(4000.0, 0.0, 220_000.0);
+    let _ = sigma_x;
+    let mut r = rig("speed_kmh = 39.0\nfz_n = 4000.0\nslip_angle_deg = [[0.0, 0.0], [0.3, 0.0], [0.3, 1.0]]");
+    let h = 2.5e-4;
+    let rows = run(&mut r, 1.5, h);
+    let times: Vec<f64> = (1..=rows.len()).map(|i| i as f64 * h).collect();
+    let fy: Vec<f64> = rows.iter().map(|row| row[idx(&r, "fy")]).collect();
+    let sigma = relaxation_distance(&fy, &times, 0.3, 39.0 / 3.6);
+    assert!((sigma / sigma_y - 1.0).abs() < 0.10, "σ from the step {sigma} m vs MF σy {sigma_y} m");
+}
+
+/// RMS of the difference of two equally sampled signals relative to the RMS of `b`.
+fn relative_rms(a: &[f64], b: &[f64]) -> f64 {
+    let d: f64 = a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum();
+    let s: f64 = b.iter().map(|y| y * y).sum();
+    (d / s).sqrt()
+}
+
+#[test]
+fn halving_the_step_changes_the_forces_by_less_than_half_a_percent() {
+    // The rig's recommended step (1 ms, RK4) against 0.5 ms after a brake-torque step and
+    // a slip-angle step; sampled at the same 1 ms instants.
+    for (toml_text, channels) in [
+        (
+            "speed_kmh = 39.0\nfz_n = 4000.0\nbrake_torque_nm = [[0.0, 0.0], [0.2, 0.0], [0.2, 600.0]]",
+            ["fx", "fz", "omega"],
+        ),
+        (
+            "speed_kmh = 39.0\nfz_n = 4000.0\nslip_angle_deg = [[0.0, 0.0], [0.2, 0.0], [0.2, 2.0]]",
+            ["fy", "fz", "mz"],
+        ),
+    ] {
+        let coarse = {
+            let mut r = rig(toml_text);
+            run(&mut r, 0.8, 1e-3)
+        };
+        let fine = {
+            let mut r = rig(toml_text);
+            run(&mut r, 0.8, 5e-4).into_iter().skip(1).step_by(2).collect::<Vec<_>>()
+        };
+        let r = rig(toml_text);
+        for ch in channels {
+            let i = idx(&r, ch);
+            let a: Vec<f64> = coarse[200..].iter().map(|row| row[i]).collect();
+            let b: Vec<f64> = fine[200..].iter().map(|row| row[i]).collect();
+            let e = relative_rms(&a, &b);
+            assert!(e < 0.005, "{toml_text}: {ch} changes by {:.3} % RMS", 100.0 * e);
+        }
+    }
+}
+
+#[test]
+fn free_vibration_decays() {
+    // Axle held, wheel rolling freely at 39 km/h and at rest: a kick to the belt dies out.
+    for speed in [39.0, 0.0] {
+        let mut r = rig(&format!("speed_kmh = {speed}\naxle_height_m = 0.2927"));
+        run(&mut r, 0.2, 5e-4);
+        let mut y = r.packed_state().to_vec();
+        y[0] += 1e-3; // belt x
+        y[1] += 1e-3; // belt y
+        y[2] += 1e-3; // belt z
+        y[8] += 5e-3; // belt yaw
+        r.set_packed_state(&y);
+        let rows = run(&mut r, 1.5, 5e-4);
+        let swing = |rows: &[Vec<f64>], ch: &str| {
+            let i = idx(&r, ch);
+            let v: Vec<f64> = rows.iter().map(|row| row[i]).collect();
+            v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+        };
+        for ch in ["fx", "fy", "fz", "mz"] {
+            let (early, late) = (swing(&rows[..200], ch), swing(&rows[rows.len() - 200..], ch));
+            assert!(late < 0.01 * early, "{speed} km/h {ch}: swing {early} → {late}");
+        }
+    }
+}
+
+#[test]
+fn braked_wheel_locks_and_stays_locked_on_the_moving_road() {
+    // 2000 N m exceeds μ·Fz·Re (≈ 1.1·4000·0.30 N m): the wheel locks and slides.
+    let mut r = rig("speed_kmh = 39.0\nfz_n = 4000.0\nbrake_torque_nm = [[0.0, 0.0], [0.1, 0.0], [0.1, 2000.0]]");
+    let rows = run(&mut r, 1.0, 5e-4);
+    let (io, ifx, ilock) = (idx(&r, "omega"), idx(&r, "fx"), idx(&r, "brake_locked"));
+    let lock_at = rows.iter().position(|row| row[ilock] == 1.0).expect("the brake locks the wheel");
+    assert!(rows[lock_at..].iter().all(|row| row[io] == 0.0 && row[ilock] == 1.0), "wheel stays locked");
+    let fx_end = rows[rows.len() - 1][ifx];
+    assert!(fx_end < -3000.0 && fx_end > -5500.0, "sliding force {fx_end} N");
+    assert!(rows.iter().flatten().all(|v| v.is_finite()));
+}
+
+#[test]
+fn braked_wheel_comes_to_rest_and_stays_at_rest() {
+    // The road decelerates to standstill under a held brake; then nothing moves.
+    let mut r = rig(
+        "speed_kmh = [[0.0, 39.0], [0.2, 39.0], [1.7, 0.0]]\nfz_n = 4000.0\nbrake_torque_nm = [[0.0, 0.0], [0.2, 0.0], [0.2, 400.0]]",
+    );
+    let rows = run(&mut r, 3.0, 5e-4);
+    assert!(rows.iter().flatten().all(|v| v.is_finite()));
+    let tail = &rows[rows.len() - 2000..]; // last second
+    let (io, ifx, iwind, ix) = (idx(&r, "omega"), idx(&r, "fx"), idx(&r, "deflection.belt.windup"), idx(&r, "axle.x"));
+    assert!(tail.iter().all(|row| row[io] == 0.0), "rim at rest");
+    let spread = |i: usize| {
+        let v: Vec<f64> = tail.iter().map(|row| row[i]).collect();
+        v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+    };
+    assert!(spread(ifx) < 1.0, "no chatter: Fx spread {} N", spread(ifx));
+    // Creep: the mean wind-up over the first and the last 0.1 s of that second.
+    let mean = |rows: &[Vec<f64>]| rows.iter().map(|row| row[iwind]).sum::<f64>() / rows.len() as f64;
+    let creep = (mean(&tail[tail.len() - 200..]) - mean(&tail[..200])).abs();
+    assert!(creep < 1e-7, "no creep: wind-up moved {creep} rad");
+    assert!(spread(ix) < 1e-9, "axle at rest");
+}
+
+#[test]
+fn wheel_lifted_off_the_road_carries_no_contact_force() {
+    let mut r = rig("speed_kmh = 39.0\naxle_height_m = [[0.0, 0.2927], [0.1, 0.2927], [0.15, 0.40], [0.4, 0.40], [0.45, 0.2927]]");
+    let rows = run(&mut r, 0.8, 5e-4);
+    assert!(rows.iter().flatten().all(|v| v.is_finite()));
+    let (ifz, ifx, ify, ihub) = (idx(&r, "contact.fz"), idx(&r, "contact.fx"), idx(&r, "contact.fy"), idx(&r, "fz"));
+    let airborne = &rows[500..800]; // 0.25–0.4 s
+    assert!(airborne.iter().all(|row| row[ifz] == 0.0 && row[ifx] == 0.0 && row[ify] == 0.0));
+    // On average the hub carries only the belt's weight (BELT_MASS 7.698 kg).
+    let mean = airborne.iter().map(|row| row[ihub]).sum::<f64>() / airborne.len() as f64;
+    assert!((mean + 7.698 * 9.81).abs() < 10.0, "hub load in the air {mean} N");
+    let end = rows[rows.len() - 1][ifz];
+    assert!((end / 4000.0 - 1.0).abs() < 0.05, "back on the road: {end} N");
+}
+
+#[test]
+fn positive_slip_angle_gives_negative_fy_forwards_and_positive_in_reverse() {
+    let fy = |speed: f64| {
+        let mut r = rig(&format!("speed_kmh = {speed}\nfz_n = 4000.0\nslip_angle_deg = 2.0"));
+        let rows = run(&mut r, 1.0, 5e-4);
+        assert!(rows.iter().flatten().all(|v| v.is_finite()));
+        rows[rows.len() - 1][idx(&r, "fy")]
+    };
+    let (fwd, rev) = (fy(39.0), fy(-20.0));
+    assert!(fwd < -1000.0, "forward {fwd}");
+    assert!(rev > 1000.0, "reverse {rev}");
+}

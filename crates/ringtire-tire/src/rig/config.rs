@@ -127,6 +127,10 @@ fn default_axle_mass() -> f64 {
     30.0
 }
 
+fn default_axle_damping() -> f64 {
+    1000.0
+}
+
 fn default_friction() -> f64 {
     1.0
 }
@@ -171,6 +175,11 @@ pub struct RigConfig {
     /// Mass moving vertically with the axle under a prescribed load [kg] (default 30).
     #[serde(default = "default_axle_mass")]
     pub axle_mass_kg: f64,
+    /// Damper between the axle and the rig frame under a prescribed load [N s/m]
+    /// (default 1000: the load actuator's damping; without it the axle mass bounces on
+    /// the tyre at about 12 Hz with ζ < 0.01).
+    #[serde(default = "default_axle_damping")]
+    pub axle_damping_nspm: f64,
     /// Inflation pressure [bar] (default: the file's INFLPRES).
     pub pressure_bar: Option<f64>,
     /// Friction scale of the surface [-] (default 1).
@@ -242,6 +251,9 @@ impl RigConfig {
             if !(v.is_finite() && v > 0.0) {
                 return Err(err(key, "must be positive"));
             }
+        }
+        if !(self.axle_damping_nspm.is_finite() && self.axle_damping_nspm >= 0.0) {
+            return Err(err("axle_damping_nspm", "must be ≥ 0"));
         }
         if let Some(p) = self.pressure_bar {
             if !(p.is_finite() && p > 0.0) {

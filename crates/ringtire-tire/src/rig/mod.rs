@@ -426,7 +426,8 @@ impl<T: Tire> System for RigSystem<'_, T> {
         match &rig.support {
             AxleSupport::Load(fz) => {
                 dy[n + 1] = y[n + 2];
-                dy[n + 2] = (out.f_hub_E.z - fz.at(t)) / rig.config.axle_mass_kg;
+                let damper = rig.config.axle_damping_nspm * y[n + 2];
+                dy[n + 2] = (out.f_hub_E.z - fz.at(t) - damper) / rig.config.axle_mass_kg;
             }
             AxleSupport::Height(_) => {
                 dy[n + 1] = 0.0;
