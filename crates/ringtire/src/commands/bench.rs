@@ -10,7 +10,10 @@ type Figure = (&'static str, f64);
 
 /// Every canonical figure, in the contract's order.
 fn measure() -> Vec<Figure> {
-    vec![("mf_evals_per_s", ringtire_mf::bench::mf_evals_per_s())]
+    vec![
+        ("mf_evals_per_s", ringtire_mf::bench::mf_evals_per_s()),
+        ("crg_height_ns", ringtire_road::bench::crg_height_ns()),
+    ]
 }
 
 pub fn run(json: bool) -> CliResult {
