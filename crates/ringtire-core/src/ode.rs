@@ -33,6 +33,10 @@ impl OdeState for () {
 pub trait System {
     /// Number of scalars in the state.
     fn len(&self) -> usize;
+    /// True for a system without state.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
     /// Write `f(t, x)` into `dxdt`.
     fn derivative(&self, t: f64, x: &[f64], dxdt: &mut [f64]);
 }
@@ -63,24 +67,25 @@ impl Rk4 {
 
     /// Advance `x` from `t` to `t + h` in place.
     pub fn step<S: System + ?Sized>(&mut self, system: &S, t: f64, h: f64, x: &mut [f64]) {
-        let n = x.len();
-        debug_assert_eq!(n, self.k1.len());
+        debug_assert_eq!(x.len(), self.k1.len());
         system.derivative(t, x, &mut self.k1);
-        for i in 0..n {
-            self.stage[i] = x[i] + 0.5 * h * self.k1[i];
-        }
+        combine(&mut self.stage, x, 0.5 * h, &self.k1);
         system.derivative(t + 0.5 * h, &self.stage, &mut self.k2);
-        for i in 0..n {
-            self.stage[i] = x[i] + 0.5 * h * self.k2[i];
-        }
+        combine(&mut self.stage, x, 0.5 * h, &self.k2);
         system.derivative(t + 0.5 * h, &self.stage, &mut self.k3);
-        for i in 0..n {
-            self.stage[i] = x[i] + h * self.k3[i];
-        }
+        combine(&mut self.stage, x, h, &self.k3);
         system.derivative(t + h, &self.stage, &mut self.k4);
-        for i in 0..n {
-            x[i] += h / 6.0 * (self.k1[i] + 2.0 * self.k2[i] + 2.0 * self.k3[i] + self.k4[i]);
+        let parts = self.k1.iter().zip(&self.k2).zip(&self.k3).zip(&self.k4);
+        for (xi, (((k1, k2), k3), k4)) in x.iter_mut().zip(parts) {
+            *xi += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
         }
+    }
+}
+
+/// `out = x + c·k`, element-wise.
+fn combine(out: &mut [f64], x: &[f64], c: f64, k: &[f64]) {
+    for ((o, xi), ki) in out.iter_mut().zip(x).zip(k) {
+        *o = xi + c * ki;
     }
 }
 
@@ -212,25 +217,25 @@ impl DormandPrince45 {
                 return Err(AdaptiveError::StepUnderflow { t });
             }
             for s in 1..7 {
-                for i in 0..n {
+                for (i, (stage, xi)) in self.stage.iter_mut().zip(x.iter()).enumerate() {
                     let mut acc = 0.0;
                     for (j, a) in DP_A[s][..s].iter().enumerate() {
                         acc += a * self.k[j][i];
                     }
-                    self.stage[i] = x[i] + h * acc;
+                    *stage = xi + h * acc;
                 }
                 system.derivative(t + DP_C[s] * h, &self.stage, &mut self.k[s]);
             }
             let mut err2 = 0.0;
-            for i in 0..n {
-                let mut x5 = x[i];
+            for (i, (x5_out, xi)) in self.x5.iter_mut().zip(x.iter()).enumerate() {
+                let mut x5 = *xi;
                 let mut e = 0.0;
-                for s in 0..7 {
-                    x5 += h * DP_B5[s] * self.k[s][i];
-                    e += h * (DP_B5[s] - DP_B4[s]) * self.k[s][i];
+                for (s, k) in self.k.iter().enumerate() {
+                    x5 += h * DP_B5[s] * k[i];
+                    e += h * (DP_B5[s] - DP_B4[s]) * k[i];
                 }
-                self.x5[i] = x5;
-                let scale = self.atol + self.rtol * x[i].abs().max(x5.abs());
+                *x5_out = x5;
+                let scale = self.atol + self.rtol * xi.abs().max(x5.abs());
                 err2 += (e / scale).powi(2);
             }
             let err = (err2 / n.max(1) as f64).sqrt();
