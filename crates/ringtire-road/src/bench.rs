@@ -10,6 +10,33 @@ use crate::iso8608::Iso8608;
 use crate::obstacle::{Edge, Lateral, Obstacle, Section};
 use crate::{AnyRoad, CrgRoad, Flat, Layers, Road};
 
+/// CPU time of this thread [ns] from `/proc/thread-self/schedstat` (Linux), if readable.
+fn thread_cpu_ns() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    text.split_whitespace().next()?.parse().ok()
+}
+
+/// A cost measured both as wall-clock and as thread CPU time [ns per call].
+#[derive(Debug, Clone, Copy)]
+pub struct Cost {
+    /// Wall-clock time per call [ns].
+    pub wall_ns: f64,
+    /// Thread CPU time per call [ns] (equal to `wall_ns` where unavailable).
+    pub cpu_ns: f64,
+}
+
+fn timed(f: impl FnOnce() -> f64) -> Cost {
+    let cpu0 = thread_cpu_ns();
+    let t0 = Instant::now();
+    let wall_ns = f();
+    let wall_total = t0.elapsed().as_secs_f64() * 1e9;
+    let cpu_ns = match (cpu0, thread_cpu_ns()) {
+        (Some(a), Some(b)) if wall_total > 0.0 => wall_ns * (b - a) / wall_total,
+        _ => wall_ns,
+    };
+    Cost { wall_ns, cpu_ns }
+}
+
 /// Mean cost of one `height` call [ns] over a wheel-like sweep of points, measured for
 /// about `seconds`.
 pub fn height_ns<R: Road + ?Sized>(road: &R, x0: f64, seconds: f64) -> f64 {
@@ -82,8 +109,8 @@ pub fn batch_ns<R: Road + ?Sized>(road: &R, x0: f64, seconds: f64) -> f64 {
     start.elapsed().as_secs_f64() * 1e9 / calls as f64
 }
 
-/// Cost of one height call [ns] for each kind, measured for about `seconds` each.
-pub fn height_costs(seconds: f64) -> Vec<(&'static str, f64)> {
+/// Cost of one height call for each kind, measured for about `seconds` each.
+pub fn height_costs(seconds: f64) -> Vec<(&'static str, Cost)> {
     let cleat = Obstacle::new(
         Section::Bump { length: 0.02 },
         0.01,
@@ -105,19 +132,31 @@ pub fn height_costs(seconds: f64) -> Vec<(&'static str, f64)> {
     let mut crg_straight = crg_curved.clone();
     crg_straight.straighten_for_bench();
     vec![
-        ("flat", height_ns(&Flat::default(), 0.0, seconds)),
-        ("cleat_oblique_rounded", height_ns(&cleat, 0.0, seconds)),
-        ("iso8608", height_ns(&iso, 1.0, seconds)),
+        ("flat", timed(|| height_ns(&Flat::default(), 0.0, seconds))),
+        (
+            "cleat_oblique_rounded",
+            timed(|| height_ns(&cleat, 0.0, seconds)),
+        ),
+        ("iso8608", timed(|| height_ns(&iso, 1.0, seconds))),
         (
             "layers_iso8608_plus_cleat",
-            height_ns(&layers, 1.0, seconds),
+            timed(|| height_ns(&layers, 1.0, seconds)),
         ),
-        ("crg_straight_1cm", height_ns(&crg_straight, 3.0, seconds)),
-        ("crg_curved_1cm", height_ns(&crg_curved, 3.0, seconds)),
-        ("crg_curved_1cm_batch", batch_ns(&crg_curved, 3.0, seconds)),
+        (
+            "crg_straight_1cm",
+            timed(|| height_ns(&crg_straight, 3.0, seconds)),
+        ),
+        (
+            "crg_curved_1cm",
+            timed(|| height_ns(&crg_curved, 3.0, seconds)),
+        ),
+        (
+            "crg_curved_1cm_batch",
+            timed(|| batch_ns(&crg_curved, 3.0, seconds)),
+        ),
         (
             "any_road_crg_curved",
-            height_ns(&AnyRoad::Crg(Box::new(crg_curved)), 3.0, seconds),
+            timed(|| height_ns(&AnyRoad::Crg(Box::new(crg_curved)), 3.0, seconds)),
         ),
     ]
 }

@@ -245,6 +245,11 @@ mod tests {
         // Matérn ν = 1/2 is e^−x; ν = 1 tends to 1 at 0
         assert!((matern(0.5, 0.7) - (-0.7f64).exp()).abs() < 1e-12);
         assert!((matern(1.0, 1e-7) - 1.0).abs() < 1e-9);
+        // isotropic coherence at B = 1.5 m, w = 2: x·K1(x), x = 2π·n·B, against
+        // scipy.special.kv 1.x: n = 0.1 → 0.6264186016060478, n = 0.5 → 0.02627556295547465
+        let road = Iso8608::bad_asphalt(0);
+        assert!((road.coherence(0.1) - 0.626_418_601_606_047_8).abs() < 1e-12);
+        assert!((road.coherence(0.5) - 0.026_275_562_955_474_65).abs() < 1e-12);
     }
 
     #[test]
