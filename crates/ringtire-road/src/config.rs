@@ -311,9 +311,24 @@ pub const DEFAULT_TRACK_BAND_M: f64 = 0.6;
 impl RoadConfig {
     /// Parses a road description from TOML text (top-level keys, `kind = ...`).
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Self, RoadError> {
-        toml::from_str(text).map_err(|e| RoadError::Toml {
-            path: path.to_path_buf(),
-            message: e.to_string().trim_end().replace('\n', " "),
+        toml::from_str(text).map_err(|e| {
+            let mut message = e.to_string().trim_end().replace('\n', " ");
+            // errors found after parsing (unknown or missing keys of a tagged table) carry
+            // no position: name the line of the key when it can be found
+            if e.span().is_none()
+                && let Some(key) = message.split('`').nth(1)
+                && let Some(line) = text.lines().position(|l| {
+                    l.trim_start()
+                        .strip_prefix(key)
+                        .is_some_and(|r| r.trim_start().starts_with('='))
+                })
+            {
+                message = format!("line {}: {message}", line + 1);
+            }
+            RoadError::Toml {
+                path: path.to_path_buf(),
+                message,
+            }
         })
     }
 
@@ -568,7 +583,10 @@ mod tests {
             build("kind = \"cleat\"\nheight_m = 0.01\nlength_m = 0.02\nhieght = 3\n").unwrap_err();
         assert!(e.to_string().contains("hieght"), "{e}");
         let e = build("kind = \"flat\"\nfriction = 1\nslope = 3\n").unwrap_err();
-        assert!(e.to_string().contains("slope"), "{e}");
+        assert!(
+            e.to_string().contains("slope") && e.to_string().contains("line 3"),
+            "{e}"
+        );
     }
 
     #[test]
