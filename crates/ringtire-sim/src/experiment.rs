@@ -20,9 +20,23 @@ pub trait Experiment {
     /// Advance the experiment by `h` seconds.
     fn step(&mut self, h: f64) -> Result<(), ModelError>;
 
-    /// Write the current value of every channel into `out` (same order as
-    /// [`Experiment::channels`]; `out.len()` equals the channel count).
+    /// Write the value of every channel at [`Experiment::sample_time`] into `out` (same
+    /// order as [`Experiment::channels`]; `out.len()` equals the channel count).
     fn sample(&mut self, out: &mut [f64]);
+
+    /// The time [s] the values of [`Experiment::sample`] belong to, or `None` while there
+    /// is no valid sample yet. Most experiments sample their current state (the default);
+    /// a model that reports the evaluation made at the start of its last step (the
+    /// vehicle) returns that step's start time.
+    fn sample_time(&self) -> Option<f64> {
+        Some(self.time())
+    }
+
+    /// True when the experiment has ended before the scenario's duration (e.g. a braking
+    /// test once the vehicle is at rest).
+    fn finished(&self) -> bool {
+        false
+    }
 
     /// Name (layout path) of the first state entry that is NaN or infinite, if any.
     fn non_finite_state(&self) -> Option<String>;

@@ -46,7 +46,9 @@ pub struct Setup {
 /// A recording and the run facts, with the model's warnings.
 struct Ran {
     output: runner::RunOutput,
+    /// Default plot channels of the experiment kind.
     setup_time_channels: Vec<String>,
+    /// Default loops of the experiment kind.
     setup_loops: Vec<[String; 2]>,
     metrics: KindMetrics,
 }
@@ -89,10 +91,9 @@ pub fn execute(
     let mut recording = main.output.recording;
     let mut warnings = main.output.warnings;
     let first = analysis::start_index(&recording, analysis_cfg.start_s);
-    let mut metrics_map = (main.metrics)(&recording, first);
 
     // Baseline run on a smooth road, deltas of channels and of metrics.
-    if analysis_cfg.baseline == Some(Baseline::Smooth) {
+    let baseline = if analysis_cfg.baseline == Some(Baseline::Smooth) {
         let base = run_one(scenario, build, RoadChoice::Smooth)?;
         let names = analysis_cfg
             .delta_channels
@@ -101,6 +102,12 @@ pub fn execute(
         recording
             .add_deltas(&base.output.recording, &names)
             .map_err(|m| scenario.invalid("analysis.delta_channels", m))?;
+        Some(base)
+    } else {
+        None
+    };
+    let mut metrics_map = (main.metrics)(&recording, first);
+    if let Some(base) = baseline {
         let base_metrics = (base.metrics)(&base.output.recording, first);
         for (k, v) in &base_metrics {
             if let (Some(a), Some(b)) = (metrics_map.get(k).and_then(Value::as_f64), v.as_f64()) {
@@ -120,7 +127,7 @@ pub fn execute(
     let spectra = analysis::spectra(&recording, analysis_cfg, &mut warnings)?;
     add_spectral_metrics(&mut metrics_map, &recording, &spectra, first);
 
-    let simulated_s = scenario.scenario.duration_s;
+    let simulated_s = main.output.simulated_s;
     let summary = Summary {
         scenario: scenario.scenario.name.clone(),
         kind: scenario.scenario.kind.as_str().to_string(),
@@ -149,8 +156,13 @@ pub fn execute(
             .output
             .time_channels
             .clone()
-            .unwrap_or(main.setup_time_channels);
-        let loops = scenario.output.loops.clone().unwrap_or(main.setup_loops);
+            .unwrap_or_else(|| recorded(&recording, &main.setup_time_channels));
+        let loops = scenario.output.loops.clone().unwrap_or_else(|| {
+            main.setup_loops
+                .into_iter()
+                .filter(|pair| pair.iter().all(|n| recording.index(n).is_some()))
+                .collect()
+        });
         let mut all = plots::time_histories(&recording, &time_channels, &plot_dir)?;
         all.extend(plots::spectra(&spectra, &plot_dir)?);
         all.extend(plots::loops(&recording, &loops, &plot_dir)?);
@@ -165,6 +177,21 @@ pub fn execute(
     }
     staging.commit()?;
     Ok(summary)
+}
+
+/// The default plot channels that exist: `delta.<name>` falls back to `<name>` when
+/// `<name>` got no delta; names not recorded are dropped.
+fn recorded(rec: &Recording, names: &[String]) -> Vec<String> {
+    names
+        .iter()
+        .filter_map(|n| {
+            let plain = n.strip_prefix("delta.").unwrap_or(n);
+            [n.as_str(), plain]
+                .into_iter()
+                .find(|c| rec.index(c).is_some())
+                .map(str::to_string)
+        })
+        .collect()
 }
 
 /// `psd_peaks_hz`, `psd_peaks` (with prominence), and `rms` / `peak_to_peak` of every

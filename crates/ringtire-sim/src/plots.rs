@@ -214,7 +214,7 @@ fn psd_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, s: &Spectrum) -> Result<
     chart
         .configure_mesh()
         .x_desc("frequency [Hz]")
-        .y_desc(format!("PSD [{}²/Hz]", s.unit))
+        .y_desc(psd_unit(s.unit))
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
@@ -234,6 +234,15 @@ fn psd_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, s: &Spectrum) -> Result<
         }))
         .map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// The unit of a density of a channel in `unit`: `N²/Hz`, `(rad/s)²/Hz`, `(N m)²/Hz`.
+fn psd_unit(unit: &str) -> String {
+    if unit.contains(['/', ' ', '^']) {
+        format!("PSD [({unit})²/Hz]")
+    } else {
+        format!("PSD [{unit}²/Hz]")
+    }
 }
 
 /// `y` against `x` for each pair (`loop_<x>_<y>.svg`), e.g. force against slip.

@@ -79,17 +79,22 @@ impl TimeGrid {
 /// What a run produced.
 #[derive(Debug, Clone)]
 pub struct RunOutput {
-    /// Recorded channels at the output rate, the first sample at the start time.
+    /// Recorded channels on the output grid (multiples of the output period).
     pub recording: Recording,
     /// Integrator steps taken.
     pub steps: usize,
+    /// Simulated time reached, steps × step [s] (less than the duration if the experiment
+    /// finished early).
+    pub simulated_s: f64,
     /// Wall-clock time of the stepping loop (including recording) [s].
     pub wall_s: f64,
     /// The experiment's warnings.
     pub warnings: Vec<String>,
 }
 
-/// Step `experiment` over `grid`, recording every `decimation`-th step.
+/// Step `experiment` up to `steps` times by `step_s`, recording whenever its sample time
+/// lands on the output grid (every `decimation` steps), until it reports
+/// [`Experiment::finished`].
 ///
 /// After each step the state is checked for NaN/infinity (the error names the state entry
 /// and the time); each recorded sample is checked the same way. Model errors carry the time.
@@ -100,50 +105,73 @@ pub fn run<E: Experiment + ?Sized>(
     step_s: f64,
 ) -> Result<RunOutput, SimError> {
     let channels = experiment.channels();
-    let mut row = vec![0.0; channels.len()];
-    let mut recording = Recording::new(channels, steps / decimation + 1);
+    let mut recorder = Recorder {
+        recording: Recording::new(channels, steps / decimation + 1),
+        row: Vec::new(),
+        period_s: decimation as f64 * step_s,
+        tolerance_s: 1e-6 * step_s,
+        next: 0,
+    };
+    recorder.row.resize(recorder.recording.channels.len(), 0.0);
     let start = Instant::now();
-    record(experiment, &mut recording, &mut row)?;
-    for k in 1..=steps {
+    recorder.offer(experiment)?;
+    let mut taken = 0;
+    while taken < steps && !experiment.finished() {
         experiment.step(step_s).map_err(|source| SimError::Model {
             t_s: experiment.time(),
             source,
         })?;
+        taken += 1;
         if let Some(channel) = experiment.non_finite_state() {
             return Err(SimError::NonFinite {
                 channel,
                 t_s: experiment.time(),
             });
         }
-        if k % decimation == 0 {
-            record(experiment, &mut recording, &mut row)?;
-        }
+        recorder.offer(experiment)?;
     }
     let wall_s = start.elapsed().as_secs_f64();
     Ok(RunOutput {
-        recording,
-        steps,
+        recording: recorder.recording,
+        steps: taken,
+        simulated_s: taken as f64 * step_s,
         wall_s,
         warnings: experiment.warnings(),
     })
 }
 
-/// Sample the experiment into `recording`, refusing non-finite values.
-fn record<E: Experiment + ?Sized>(
-    experiment: &mut E,
-    recording: &mut Recording,
-    row: &mut [f64],
-) -> Result<(), SimError> {
-    experiment.sample(row);
-    let t_s = experiment.time();
-    if let Some(i) = row.iter().position(|v| !v.is_finite()) {
-        return Err(SimError::NonFinite {
-            channel: recording.channels[i].name.clone(),
-            t_s,
-        });
+/// Records samples that fall on the output grid, each grid point once.
+struct Recorder {
+    recording: Recording,
+    row: Vec<f64>,
+    period_s: f64,
+    tolerance_s: f64,
+    /// Index of the next grid point to record.
+    next: usize,
+}
+
+impl Recorder {
+    /// Record the experiment's sample if its time is the next grid point (or a later one).
+    fn offer<E: Experiment + ?Sized>(&mut self, experiment: &mut E) -> Result<(), SimError> {
+        let Some(t_s) = experiment.sample_time() else {
+            return Ok(());
+        };
+        let index = (t_s / self.period_s).round();
+        if index < self.next as f64 || (t_s - index * self.period_s).abs() > self.tolerance_s {
+            return Ok(());
+        }
+        experiment.sample(&mut self.row);
+        if let Some(i) = self.row.iter().position(|v| !v.is_finite()) {
+            return Err(SimError::NonFinite {
+                channel: self.recording.channels[i].name.clone(),
+                t_s,
+            });
+        }
+        // Time stamps on the exact grid (the model's clock accumulates rounding).
+        self.recording.push(index * self.period_s, &self.row);
+        self.next = index as usize + 1;
+        Ok(())
     }
-    recording.push(t_s, row);
-    Ok(())
 }
 
 #[cfg(test)]

@@ -80,8 +80,6 @@ pub struct TireSection {
     pub enveloping: bool,
     /// Optional rigid-ring parameter overrides (TOML), relative to the scenario file.
     pub ring: Option<PathBuf>,
-    /// Inflation pressure [bar]; default: the file's INFLPRES (or NOMPRES).
-    pub pressure_bar: Option<f64>,
 }
 
 fn yes() -> bool {
@@ -330,12 +328,6 @@ impl Scenario {
         }
         if !(a.start_s.is_finite() && a.start_s >= 0.0 && a.start_s < self.scenario.duration_s) {
             return Err(self.invalid("analysis.start_s", "must be in [0, duration_s)"));
-        }
-        if let Some(tire) = &self.tire
-            && let Some(p) = tire.pressure_bar
-            && !(p.is_finite() && p > 0.0)
-        {
-            return Err(self.invalid("tire.pressure_bar", "must be a positive pressure"));
         }
         Ok(())
     }

@@ -2,6 +2,7 @@
 
 pub mod atomic;
 pub mod csv;
+pub mod index;
 pub mod mat;
 pub mod report;
 pub mod summary;

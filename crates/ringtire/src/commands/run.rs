@@ -1,9 +1,19 @@
-//! `ringtire run`: one scenario.
+//! `ringtire run`: one scenario (`design.md` §1; the file format is `docs/scenarios.md`).
 
 use std::path::Path;
 
 use crate::CliResult;
 
-pub fn run(_scenario: &Path, _out: &Path) -> CliResult {
-    Err("`run` is not built yet".into())
+pub fn run(scenario: &Path, out: &Path) -> CliResult {
+    let summary = ringtire_sim::run_scenario(scenario, out)?;
+    println!(
+        "{}: {:.3} s simulated in {:.3} s ({:.1}× real time), {} warning(s); results in {}",
+        summary.scenario,
+        summary.simulated_s,
+        summary.wall_s,
+        summary.real_time_factor,
+        summary.warnings.len(),
+        out.display()
+    );
+    Ok(())
 }

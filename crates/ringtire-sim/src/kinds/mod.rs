@@ -1,0 +1,94 @@
+//! The experiment kinds a scenario can name, built from their tables: the fixed-axle rig
+//! (`ringtire_tire::Rig`) and the full vehicle (`ringtire_vehicle::Vehicle`), each adapted
+//! to [`crate::Experiment`]; each wheel sees the road through a
+//! [`RoadContact`] (3D tandem elliptical cams, or a single point).
+
+mod rig;
+mod vehicle;
+
+use ringtire_mf::MagicFormula;
+use ringtire_road::{AnyRoad, RoadConfig};
+use ringtire_tire::envelope::{EnvelopeError, EnvelopeParams, RoadContact};
+use ringtire_tire::{MfRelaxed, MfSteady, RigidRing, RingOverrides, Tire};
+
+use crate::error::SimError;
+use crate::pipeline::{RoadChoice, Setup};
+use crate::scenario::{Kind, Scenario, TireModel, TireSection};
+
+/// Build the experiment of `scenario`'s kind on `road`.
+pub fn build(scenario: &Scenario, road: RoadChoice) -> Result<Setup, SimError> {
+    let tire_section: TireSection = scenario
+        .tire
+        .clone()
+        .ok_or_else(|| scenario.invalid("tire", "a [tire] table is required"))?;
+    let tir = scenario.resolve(&tire_section.tir);
+    let mf =
+        MagicFormula::from_file(&tir).map_err(|e| scenario.invalid("tire.tir", e.to_string()))?;
+    let road = build_road(scenario, road)?;
+    let mut warnings: Vec<String> = mf.warnings().iter().map(|w| format!("tire: {w}")).collect();
+    let contact = road_contact(&mf, tire_section.enveloping)
+        .map_err(|e| scenario.invalid("tire.tir", format!("enveloping parameters: {e}")))?;
+    match tire_section.model {
+        TireModel::MfSteady => dispatch(scenario, MfSteady::new(mf), road, contact, &mut warnings),
+        TireModel::MfRelaxed => {
+            dispatch(scenario, MfRelaxed::new(mf), road, contact, &mut warnings)
+        }
+        TireModel::RigidRing => {
+            let overrides = match &tire_section.ring {
+                Some(p) => RingOverrides::from_file(&scenario.resolve(p))
+                    .map_err(|e| scenario.invalid("tire.ring", e.to_string()))?,
+                None => RingOverrides::default(),
+            };
+            let ring = RigidRing::new(mf, &overrides)
+                .map_err(|e| scenario.invalid("tire", e.to_string()))?;
+            dispatch(scenario, ring, road, contact, &mut warnings)
+        }
+    }
+}
+
+/// Build the kind's experiment with tire model `T`.
+fn dispatch<T: Tire + Clone + 'static>(
+    scenario: &Scenario,
+    tire: T,
+    road: AnyRoad,
+    contact: RoadContact,
+    warnings: &mut Vec<String>,
+) -> Result<Setup, SimError> {
+    let warnings = std::mem::take(warnings);
+    match scenario.scenario.kind {
+        Kind::Rig => rig::build(scenario, tire, road, contact, warnings),
+        Kind::Vehicle => vehicle::build(scenario, tire, road, contact, warnings),
+    }
+}
+
+/// The scenario's `[road]` (flat if absent), or a flat road for the smooth baseline.
+fn build_road(scenario: &Scenario, choice: RoadChoice) -> Result<AnyRoad, SimError> {
+    let flat = || RoadConfig::Flat {
+        height_m: 0.0,
+        friction: 1.0,
+    };
+    let config = match choice {
+        RoadChoice::Smooth => flat(),
+        RoadChoice::AsWritten => scenario.table::<RoadConfig>("road")?.unwrap_or_else(flat),
+    };
+    config
+        .build(scenario.dir())
+        .map_err(|e| scenario.invalid("road", e.to_string()))
+}
+
+/// The contact of a tire of `mf`'s property file: cams from its `[CONTACT_PATCH]` section
+/// when `enveloping`, else a single point. The cam rows start at the contact half-width at
+/// the nominal load (the enveloper moves them when the tire reports another width).
+fn road_contact(mf: &MagicFormula, enveloping: bool) -> Result<RoadContact, EnvelopeError> {
+    if !enveloping {
+        return Ok(RoadContact::SinglePoint);
+    }
+    let c = &mf.params().c;
+    let (_, b) = mf.contact_patch(c.vertical.fnomin, c.operating_conditions.inflpres);
+    let b = if b.is_finite() && b > 0.0 {
+        b
+    } else {
+        0.5 * c.dimension.width
+    };
+    RoadContact::enveloping(EnvelopeParams::from_tir(mf.params())?, b)
+}

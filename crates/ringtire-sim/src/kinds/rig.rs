@@ -1,0 +1,208 @@
+//! The fixed-axle tire rig (`[rig]`, `ringtire_tire::Rig`) as an [`Experiment`]: before
+//! each step the road contact turns the road under the wheel into the effective plane the
+//! rig holds over the step.
+
+use ringtire_core::{Channel, OdeState};
+use ringtire_road::AnyRoad;
+use ringtire_tire::envelope::{RoadContact, WheelPose};
+use ringtire_tire::{EffectivePlane, Rig, RigConfig, Tire};
+use serde_json::json;
+
+use crate::analysis::metrics::{peak_to_peak, rms};
+use crate::error::{ModelError, SimError};
+use crate::experiment::Experiment;
+use crate::output::summary::Metrics;
+use crate::pipeline::{KindMetrics, Setup};
+use crate::recording::Recording;
+use crate::scenario::Scenario;
+
+/// The contact size handed to the enveloping model is refreshed this often [s]: the cam
+/// spacing l_s = p_ls·2a(Fz) follows the load with at most this lag.
+const PATCH_REFRESH_S: f64 = 1e-3;
+
+/// Channels of the rig's own state after the tire's (see `ringtire_tire::rig`).
+const RIG_STATE_NAMES: [&str; 4] = ["rig.omega", "rig.axle_z", "rig.axle_vz", "rig.travel"];
+
+/// Channels drawn by default.
+const TIME_CHANNELS: [&str; 6] = ["fx", "fy", "fz", "mx", "mz", "omega"];
+
+/// The rig, its road and contact.
+struct RigExperiment<T: Tire> {
+    rig: Rig<T>,
+    road: AnyRoad,
+    contact: RoadContact,
+    plane: EffectivePlane,
+    patch: (f64, f64),
+    since_refresh_s: f64,
+    state_names: Vec<String>,
+    warnings: Vec<String>,
+}
+
+impl<T: Tire> RigExperiment<T> {
+    /// The pose of the wheel carrier now.
+    fn pose(&self) -> WheelPose {
+        let input = self.rig.input();
+        WheelPose {
+            p_EC_E: input.p_EC_E,
+            v_EC_E: input.v_EC_E,
+            r_EC: input.r_EC,
+        }
+    }
+
+    /// Contact half-length and half-width at the current state.
+    fn patch_now(&self) -> (f64, f64) {
+        let c = self.rig.output().contact;
+        (c.a, c.b)
+    }
+
+    /// Move the effective plane to the wheel's current position.
+    fn update_plane(&mut self) {
+        let pose = self.pose();
+        self.plane = self
+            .contact
+            .plane(&self.road, &pose, self.patch.0, self.patch.1);
+        self.rig.set_plane(self.plane);
+    }
+}
+
+impl<T: Tire> Experiment for RigExperiment<T> {
+    fn channels(&self) -> Vec<Channel> {
+        let mut c = self.rig.channels();
+        c.extend([
+            Channel::new("road.height", "m"),
+            Channel::new("road.beta_y", "rad"),
+            Channel::new("road.beta_x", "rad"),
+        ]);
+        c
+    }
+
+    fn time(&self) -> f64 {
+        self.rig.time()
+    }
+
+    fn step(&mut self, h: f64) -> Result<(), ModelError> {
+        self.since_refresh_s += h;
+        if self.since_refresh_s >= PATCH_REFRESH_S - 1e-12 {
+            self.patch = self.patch_now();
+            self.since_refresh_s = 0.0;
+        }
+        self.update_plane();
+        self.rig.step(h);
+        Ok(())
+    }
+
+    fn sample(&mut self, out: &mut [f64]) {
+        let n = out.len() - 3;
+        self.rig.sample(&mut out[..n]);
+        let nz = self.plane.n_R_E;
+        out[n] = self.plane.p_ER_E.z;
+        // Slopes of the plane: βy rises forward (−n_x/n_z), βx rises to the left (n_y/n_z).
+        out[n + 1] = (-nz.x / nz.z).atan();
+        out[n + 2] = (nz.y / nz.z).atan();
+    }
+
+    fn non_finite_state(&self) -> Option<String> {
+        self.rig
+            .packed_state()
+            .iter()
+            .position(|v| !v.is_finite())
+            .map(|i| {
+                self.state_names
+                    .get(i)
+                    .cloned()
+                    .unwrap_or_else(|| format!("rig.state[{i}]"))
+            })
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.warnings
+            .iter()
+            .chain(self.rig.warnings())
+            .cloned()
+            .collect()
+    }
+}
+
+/// Build the rig experiment of `scenario` with `tire` on `road`.
+pub fn build<T: Tire + 'static>(
+    scenario: &Scenario,
+    tire: T,
+    road: AnyRoad,
+    contact: RoadContact,
+    warnings: Vec<String>,
+) -> Result<Setup, SimError> {
+    let config: RigConfig = scenario.required_table("rig")?;
+    let rig = Rig::new(tire, config, EffectivePlane::level(0.0))
+        .map_err(|e| scenario.invalid("rig", e.to_string()))?;
+    let mut state_names = Vec::new();
+    let mut layout = Vec::new();
+    T::State::layout("tire", &mut layout);
+    state_names.extend(layout.into_iter().map(|c| c.name));
+    state_names.extend(RIG_STATE_NAMES.iter().map(|s| s.to_string()));
+    let mut exp = RigExperiment {
+        rig,
+        road,
+        contact,
+        plane: EffectivePlane::level(0.0),
+        patch: (0.0, 0.0),
+        since_refresh_s: 0.0,
+        state_names,
+        warnings,
+    };
+    exp.patch = exp.patch_now();
+    exp.update_plane();
+    let delta = scenario.analysis.baseline.is_some();
+    let time_channels = TIME_CHANNELS
+        .iter()
+        .map(|c| {
+            if delta {
+                format!("delta.{c}")
+            } else {
+                c.to_string()
+            }
+        })
+        .collect();
+    Ok(Setup {
+        experiment: Box::new(exp),
+        time_channels,
+        loops: vec![["kappa".into(), "fx".into()], ["alpha".into(), "fy".into()]],
+        metrics: rig_metrics(),
+    })
+}
+
+/// Means of the hub wrench and slips; for a run with a baseline, the amplitude ratio
+/// ΔFx/ΔFy the seed paper discusses (peak-to-peak and RMS).
+fn rig_metrics() -> KindMetrics {
+    Box::new(|rec: &Recording, first: usize| {
+        let mut m = Metrics::new();
+        let mut means = Metrics::new();
+        for name in [
+            "fx", "fy", "fz", "mx", "my", "mz", "omega", "kappa", "alpha",
+        ] {
+            if let Some((x, _)) = rec.get(name) {
+                let x = &x[first..];
+                means.insert(
+                    name.to_string(),
+                    json!(x.iter().sum::<f64>() / x.len().max(1) as f64),
+                );
+            }
+        }
+        m.insert("mean".to_string(), serde_json::Value::Object(means));
+        if let (Some((dfx, _)), Some((dfy, _))) = (rec.get("delta.fx"), rec.get("delta.fy")) {
+            let (dfx, dfy) = (&dfx[first..], &dfy[first..]);
+            if peak_to_peak(dfy) > 0.0 {
+                m.insert(
+                    "delta_fx_over_delta_fy_p2p".to_string(),
+                    json!(peak_to_peak(dfx) / peak_to_peak(dfy)),
+                );
+            }
+            if rms(dfy) > 0.0 {
+                m.insert(
+                    "delta_fx_over_delta_fy_rms".to_string(),
+                    json!(rms(dfx) / rms(dfy)),
+                );
+            }
+        }
+        m
+    })
+}

@@ -1,0 +1,150 @@
+//! `run_scenario` on the real models: the fixed-axle rig (rigid ring, 3D enveloping, over a
+//! cleat, with a smooth baseline) and the vehicle (the project's straight-line brake test).
+
+mod common;
+
+use std::path::Path;
+
+use common::scratch;
+use ringtire_sim::run_scenario;
+
+/// The repository root (two levels above this crate).
+fn root() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+fn rig_scenario(extra_rig: &str) -> String {
+    let tir = root().join("data/tir/TNO_car205_60R15.tir");
+    format!(
+        r#"
+[scenario]
+name = "rig_cleat"
+kind = "rig"
+duration_s = 0.3
+step_s = 0.0002
+output_rate_hz = 1000.0
+
+[tire]
+tir = "{}"
+model = "rigid_ring"
+enveloping = true
+
+[road]
+kind = "cleat"
+height_m = 0.010
+length_m = 0.020
+x_m = 1.5
+angle_deg = 43.5
+
+[rig]
+speed_kmh = 39.0
+fz_n = 4000.0
+{extra_rig}
+
+[analysis]
+psd_channels = ["delta.fx"]
+psd_segment_s = 0.2
+baseline = "smooth"
+delta_channels = ["fx", "fy", "fz"]
+"#,
+        tir.display()
+    )
+}
+
+#[test]
+fn the_rig_rolls_over_an_enveloped_cleat() {
+    let dir = scratch("rig");
+    let file = dir.join("rig.toml");
+    std::fs::write(&file, rig_scenario("")).unwrap();
+    let summary = run_scenario(&file, &dir.join("out")).unwrap();
+    assert_eq!(summary.steps, 1500);
+    assert!(summary.warnings.is_empty(), "{:?}", summary.warnings);
+
+    let csv = std::fs::read_to_string(dir.join("out/timeseries.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("no {name} in {header:?}"))
+    };
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let (t, w, dfx, fz) = (
+        col("time[s]"),
+        col("road.height[m]"),
+        col("delta.fx[N]"),
+        col("fz[N]"),
+    );
+    // The cleat is met at x = 1.5 m (t ≈ 0.14 s at 10.8 m/s); the cams see it a little
+    // earlier (their reach), never before 0.08 s.
+    for r in rows.iter().filter(|r| r[t] < 0.08) {
+        assert_eq!(
+            r[w], 0.0,
+            "effective height before the cleat at t = {}",
+            r[t]
+        );
+        assert_eq!(r[dfx], 0.0, "delta.fx before the cleat at t = {}", r[t]);
+    }
+    // Enveloping: the effective height rises, but less than the 10 mm cleat.
+    let w_max = rows.iter().map(|r| r[w]).fold(0.0, f64::max);
+    assert!(
+        w_max > 0.001 && w_max < 0.010,
+        "effective height peak {w_max}"
+    );
+    // The static load is carried on the smooth part.
+    assert!(
+        (rows[50][fz].abs() - 4000.0).abs() < 40.0,
+        "fz {}",
+        rows[50][fz]
+    );
+    let p2p = summary.metrics["peak_to_peak"]["delta.fx"]
+        .as_f64()
+        .unwrap();
+    assert!(p2p > 100.0, "the cleat excites fx: {p2p} N");
+}
+
+#[test]
+fn an_unknown_rig_key_names_the_file_line_and_key() {
+    let dir = scratch("rigkey");
+    let file = dir.join("rig.toml");
+    std::fs::write(&file, rig_scenario("speed_kph = 3.0")).unwrap();
+    let msg = run_scenario(&file, &dir.join("out"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.contains("rig.toml:24:1: in [rig]: unknown field `speed_kph`"),
+        "{msg}"
+    );
+    assert!(!dir.join("out").exists());
+}
+
+#[test]
+fn the_straight_brake_scenario_stops_and_reports_its_distance() {
+    let dir = scratch("brake");
+    let summary = run_scenario(
+        &root().join("scenarios/straight_brake.toml"),
+        &dir.join("out"),
+    )
+    .unwrap();
+    assert!(
+        summary.simulated_s < 8.0,
+        "the run ends when the car is at rest"
+    );
+    let d = summary.metrics["braking_distance_m"].as_f64().unwrap();
+    let v0: f64 = summary.metrics["brake_onset_speed_kmh"].as_f64().unwrap() / 3.6;
+    // Bounded by friction: between μ = 1.5 and μ = 0.5 stops (v²/(2 μ g)).
+    assert!(
+        d > v0 * v0 / (2.0 * 1.5 * 9.81) && d < v0 * v0 / (2.0 * 0.5 * 9.81),
+        "{d} m from {v0} m/s"
+    );
+    let a = summary.metrics["mean_deceleration_mps2"].as_f64().unwrap();
+    assert!(
+        (v0 * v0 / (2.0 * d) / a - 1.0).abs() < 0.35,
+        "mean deceleration {a} vs distance {d}"
+    );
+    assert!(dir.join("out/report.html").exists());
+}
