@@ -32,6 +32,7 @@
 
 #![allow(non_snake_case)] // frame-subscript names (p_EC_E), as in tire.rs
 
+pub mod bench;
 mod cam;
 mod contact;
 mod params;

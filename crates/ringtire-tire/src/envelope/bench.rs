@@ -1,0 +1,95 @@
+//! Speed figure for `ringtire bench`: `rig_oblique_cleat_rtf`, the fixed-axle rig with
+//! the rigid-ring tire rolling over the seed's oblique cleat through the 3D enveloping
+//! model (seed Figs. 7–8: 10 mm cleat at 43.5°, 39 km/h, Fz 4000 N, TNO 205/60R15).
+
+use super::{EnvelopeParams, RoadContact, WheelPose};
+use crate::{EffectivePlane, Rig, RigConfig, RigidRing, RingOverrides};
+use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
+use std::time::Instant;
+
+/// The tire of the seed's validation, embedded so the benchmark needs no files.
+const TIR: &str = include_str!("../../../../data/tir/TNO_car205_60R15.tir");
+
+/// Integration step [s], as in `scenarios/oblique_cleat_39kph.toml`.
+pub const STEP_S: f64 = 2.5e-4;
+
+/// Simulated time of one run [s]: settle, cross the cleat at 1 m, ring out.
+const RUN_S: f64 = 0.6;
+
+/// The contact size handed to the cams is refreshed this often [s].
+const PATCH_REFRESH_S: f64 = 1e-3;
+
+/// CPU time of the calling thread [s] where Linux reports it.
+fn thread_cpu_s() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+/// The seed's oblique cleat: 10 mm high, 20 mm long (length assumed, the seed gives
+/// only the height), at 43.5° to the axle, leading edge at x = 1 m.
+pub fn seed_oblique_cleat() -> Obstacle {
+    Obstacle::new(
+        Section::Bump { length: 0.02 },
+        0.01,
+        Edge::Sharp,
+        1.0,
+        0.0,
+        43.5f64.to_radians(),
+        Lateral::All,
+    )
+}
+
+/// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of
+/// the rig with the rigid-ring TNO 205/60R15 over the oblique cleat with 10 × 10 cams,
+/// step 0.25 ms, axle held at the height of 4000 N hub load, repeated for about 1.5 s.
+pub fn rig_oblique_cleat_rtf() -> f64 {
+    let mf = ringtire_mf::MagicFormula::from_tir_str(TIR, "TNO_car205_60R15.tir")
+        .expect("embedded .tir parses");
+    let params = EnvelopeParams::from_tir(mf.params()).expect("embedded .tir cams are valid");
+    let tire = RigidRing::new(mf, &RingOverrides::default()).expect("ring tire builds");
+    let road = seed_oblique_cleat();
+    // the axle height that carries 4000 N at 39 km/h on the flat road
+    let loaded: RigConfig = toml::from_str("speed_kmh = 39.0\nfz_n = 4000.0").expect("rig table");
+    let mut settle = Rig::new(tire.clone(), loaded, EffectivePlane::level(0.0)).expect("rig");
+    for _ in 0..(0.5 / STEP_S) as usize {
+        settle.step(STEP_S);
+    }
+    let height = settle.wheel_centre().z;
+    let fixed: RigConfig =
+        toml::from_str(&format!("speed_kmh = 39.0\naxle_height_m = {height}")).expect("rig table");
+    let steps = (RUN_S / STEP_S) as usize;
+    let refresh = (PATCH_REFRESH_S / STEP_S).round().max(1.0) as usize;
+
+    let start = Instant::now();
+    let cpu0 = thread_cpu_s();
+    let mut simulated = 0.0;
+    while start.elapsed().as_secs_f64() < 1.5 {
+        let mut rig =
+            Rig::new(tire.clone(), fixed.clone(), EffectivePlane::level(0.0)).expect("rig");
+        let mut contact =
+            RoadContact::enveloping(params, settle.output().contact.b).expect("enveloper builds");
+        let (mut a, mut b) = (0.0, 0.0);
+        for i in 0..steps {
+            if i % refresh == 0 {
+                let c = rig.output().contact;
+                (a, b) = (c.a, c.b);
+            }
+            let input = rig.input();
+            let pose = WheelPose {
+                p_EC_E: input.p_EC_E,
+                v_EC_E: input.v_EC_E,
+                r_EC: input.r_EC,
+            };
+            rig.set_plane(contact.plane(&road, &pose, a, b));
+            rig.step(STEP_S);
+        }
+        simulated += rig.time();
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let seconds = match (cpu0, thread_cpu_s()) {
+        (Some(a), Some(b)) if b > a => b - a,
+        _ => wall,
+    };
+    simulated / seconds
+}
