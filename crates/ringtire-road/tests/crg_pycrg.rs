@@ -16,8 +16,13 @@ fn data_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/crg")
 }
 
+/// A test point: (kind, a, b) with kind "uv" or "xy".
+type Point = (&'static str, f64, f64);
+/// A file and the points to evaluate on it.
+type Job = (PathBuf, Vec<Point>);
+
 /// Test points: (kind, a, b) with kind "uv" or "xy"; `scale` thins them out.
-fn points(road: &CrgRoad, seed: u64, scale: usize) -> Vec<(&'static str, f64, f64)> {
+fn points(road: &CrgRoad, seed: u64, scale: usize) -> Vec<Point> {
     let (u0, u1) = road.u_range();
     let (v0, v1) = road.v_range();
     let (lu, lv) = (u1 - u0, v1 - v0);
@@ -78,36 +83,41 @@ fn points(road: &CrgRoad, seed: u64, scale: usize) -> Vec<(&'static str, f64, f6
     p
 }
 
-fn run_oracle(crg: &Path, pts: &[(&str, f64, f64)], dir: &Path) -> Vec<Vec<f64>> {
-    let input = dir.join("points.csv");
-    let output = dir.join("oracle.csv");
-    let mut text = String::from("kind,a,b\n");
-    for (k, a, b) in pts {
-        text.push_str(&format!("{k},{a:e},{b:e}\n"));
-    }
-    std::fs::write(&input, text).unwrap();
+/// Runs the oracle once for several (file, points) jobs; returns each job's rows.
+fn run_oracle(jobs: &[Job], dir: &Path) -> Vec<Vec<Vec<f64>>> {
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pycrg_oracle.py");
-    let status = Command::new("python3")
-        .arg(&script)
-        .arg(crg)
-        .arg(&input)
-        .arg(&output)
-        .status()
-        .unwrap_or_else(|e| {
-            panic!("cannot run python3 ({e}); the OpenCRG oracle needs python3 with pycrg==2.2.0")
-        });
+    let mut cmd = Command::new("python3");
+    cmd.arg(&script);
+    for (k, (crg, pts)) in jobs.iter().enumerate() {
+        let input = dir.join(format!("points{k}.csv"));
+        let mut text = String::from("kind,a,b\n");
+        for (kind, a, b) in pts {
+            text.push_str(&format!("{kind},{a:e},{b:e}\n"));
+        }
+        std::fs::write(&input, text).unwrap();
+        cmd.arg(crg)
+            .arg(&input)
+            .arg(dir.join(format!("oracle{k}.csv")));
+    }
+    let status = cmd.status().unwrap_or_else(|e| {
+        panic!("cannot run python3 ({e}); the OpenCRG oracle needs python3 with pycrg==2.2.0")
+    });
     assert!(
         status.success(),
         "the pycrg oracle failed (exit {status}); install it with `pip install pycrg==2.2.0`"
     );
-    std::fs::read_to_string(&output)
-        .unwrap()
-        .lines()
-        .skip(1)
-        .map(|l| {
-            l.split(',')
+    (0..jobs.len())
+        .map(|k| {
+            std::fs::read_to_string(dir.join(format!("oracle{k}.csv")))
+                .unwrap()
+                .lines()
                 .skip(1)
-                .map(|s| s.parse::<f64>().unwrap())
+                .map(|l| {
+                    l.split(',')
+                        .skip(1)
+                        .map(|s| s.parse::<f64>().unwrap())
+                        .collect()
+                })
                 .collect()
         })
         .collect()
@@ -117,16 +127,38 @@ fn close(a: f64, b: f64) -> bool {
     (a.is_nan() && b.is_nan()) || (a - b).abs() <= TOL_M
 }
 
-/// Compares one file with the oracle; returns the mismatches.
-fn compare(file: &Path, seed: u64, scale: usize, dir: &Path) -> Vec<String> {
-    let road = CrgRoad::from_file(file).unwrap_or_else(|e| panic!("{e}"));
-    let pts = points(&road, seed, scale);
-    let reference = run_oracle(file, &pts, dir);
+/// Compares files with the oracle (`(file, seed)`, points thinned by `scale`); returns
+/// the mismatches.
+fn compare_all(files: &[(PathBuf, u64)], scale: usize, dir: &Path) -> Vec<String> {
+    let roads: Vec<CrgRoad> = files
+        .iter()
+        .map(|(f, _)| CrgRoad::from_file(f).unwrap_or_else(|e| panic!("{e}")))
+        .collect();
+    let jobs: Vec<Job> = files
+        .iter()
+        .zip(&roads)
+        .map(|((f, seed), road)| (f.clone(), points(road, *seed, scale)))
+        .collect();
+    let references = run_oracle(&jobs, dir);
+    let mut failures = Vec::new();
+    for ((road, (file, pts)), reference) in roads.iter().zip(&jobs).zip(&references) {
+        failures.extend(compare(road, file, pts, reference));
+    }
+    failures
+}
+
+/// Compares one road with the oracle's rows; returns the mismatches.
+fn compare(
+    road: &CrgRoad,
+    file: &Path,
+    pts: &[(&str, f64, f64)],
+    reference: &[Vec<f64>],
+) -> Vec<String> {
     let name = file.file_name().unwrap().to_string_lossy().to_string();
     let mut history = CrgHistory::default();
     let mut worst = [0.0f64; 3];
     let mut failures = Vec::new();
-    for (&(kind, a, b), r) in pts.iter().zip(&reference) {
+    for (&(kind, a, b), r) in pts.iter().zip(reference) {
         let (ours, theirs): (Vec<f64>, Vec<f64>) = if kind == "uv" {
             let (x, y) = road.uv_to_xy(a, b);
             (vec![road.uv_to_z(a, b), x, y], r[..3].to_vec())
@@ -151,7 +183,7 @@ fn compare(file: &Path, seed: u64, scale: usize, dir: &Path) -> Vec<String> {
     // the batch path searches with one history, like the oracle's sequential contact point
     let (xy, seq): (Vec<(f64, f64)>, Vec<f64>) = pts
         .iter()
-        .zip(&reference)
+        .zip(reference)
         .filter(|(p, _)| p.0 == "xy")
         .map(|(p, r)| ((p.1, p.2), if r[5].is_nan() { 0.0 } else { r[5] }))
         .unzip();
@@ -200,11 +232,8 @@ fn heights_match_pycrg_on_every_file() {
         .collect();
     files.sort();
     assert!(files.len() >= 9, "expected the OpenCRG samples in data/crg");
-    let mut failures = Vec::new();
-    for (k, file) in files.iter().enumerate() {
-        failures.extend(compare(file, k as u64, 1, &dir));
-    }
-    report(failures);
+    let jobs: Vec<(PathBuf, u64)> = files.into_iter().zip(0..).collect();
+    report(compare_all(&jobs, 1, &dir));
 }
 
 /// Option and modifier blocks inserted into copies of the samples: every border mode,
@@ -247,7 +276,7 @@ fn variant(file: &Path, block: &str, out: &Path) {
 #[test]
 fn options_and_modifiers_match_pycrg() {
     let dir = temp_dir("variants");
-    let mut failures = Vec::new();
+    let mut jobs = Vec::new();
     let files = [
         "handmade_straight.crg",
         "handmade_curved_banked_sloped.crg",
@@ -259,10 +288,10 @@ fn options_and_modifiers_match_pycrg() {
         for (j, block) in VARIANTS.iter().enumerate() {
             let out = dir.join(format!("v{j}_{name}"));
             variant(&data_dir().join(name), block, &out);
-            failures.extend(compare(&out, (100 * i + j) as u64, 4, &dir));
+            jobs.push((out, (100 * i + j) as u64));
         }
     }
-    report(failures);
+    report(compare_all(&jobs, 4, &dir));
 }
 
 #[test]
@@ -280,12 +309,14 @@ fn all_four_formats_match_pycrg() {
         status.success(),
         "the pycrg writer failed; install it with `pip install pycrg==2.2.0 numpy`"
     );
-    let mut failures = Vec::new();
+    let mut jobs = Vec::new();
     for (k, stem) in ["synthetic", "explicit_v"].iter().enumerate() {
         for (j, fmt) in ["KRBI", "KDBI", "LRFI", "LDFI"].iter().enumerate() {
-            let file = dir.join(format!("{stem}_{fmt}.crg"));
-            failures.extend(compare(&file, (1000 + 10 * k + j) as u64, 2, &dir));
+            jobs.push((
+                dir.join(format!("{stem}_{fmt}.crg")),
+                (1000 + 10 * k + j) as u64,
+            ));
         }
     }
-    report(failures);
+    report(compare_all(&jobs, 2, &dir));
 }

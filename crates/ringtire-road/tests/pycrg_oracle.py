@@ -1,6 +1,6 @@
 """Reference heights from the official OpenCRG C library (PyPI pycrg 2.2.0), default options.
 
-usage: pycrg_oracle.py FILE.crg POINTS.csv OUT.csv
+usage: pycrg_oracle.py FILE.crg POINTS.csv OUT.csv [FILE.crg POINTS.csv OUT.csv ...]
 
 POINTS.csv has columns kind,a,b: kind "xy" (a = x, b = y, world) or "uv" (a = u, b = v).
 OUT.csv gets, per row: for "xy" rows u,v,z from a fresh contact point (no history) and
@@ -21,8 +21,15 @@ except ImportError:
 
 
 def main():
-    crg, points, out = sys.argv[1:4]
+    args = sys.argv[1:]
+    if not args or len(args) % 3:
+        sys.exit("usage: pycrg_oracle.py FILE.crg POINTS.csv OUT.csv [...]")
     pycrg.set_message_level(pycrg.MSG_LEVEL_NONE)
+    for i in range(0, len(args), 3):
+        evaluate(*args[i:i + 3])
+
+
+def evaluate(crg, points, out):
     road = pycrg.RoadSurface.open(crg)
     ds = road.dataset
     seq = road.contact_point
@@ -55,6 +62,7 @@ def main():
                 x, y = cp.uv_to_xy(a, b)
                 cp.close()
                 w.writerow(["uv", repr(z), repr(x), repr(y), "nan", "nan", "nan"])
+    road.close()
 
 
 if __name__ == "__main__":
