@@ -235,8 +235,11 @@ impl MagicFormula {
             s.fz_low
         };
         let (rl, mut rho) = vertical::loaded_radius(c, version, &st, dpi, fz_rl, r_omega);
-        if forces.fz == 0.0 {
-            rho = 1e-6; // MFeval: avoid Fz/0
+        // MFeval's vertical stiffness output is Fz/ρ with the load its radius used
+        // (6.1/5.2: max(Fz, FZMIN) with limits on; 6.2: the limited Fz), ρ := 1e-6 at zero load.
+        let fz_cz = if version == MfVersion::Mf62 { forces.fz } else { fz_rl };
+        if fz_cz == 0.0 {
+            rho = 1e-6;
         }
         let (a, b) = patch::half_length_width(c, version, s.fz_u, dpi);
         let stiffness = carcass::stiffness(c, self.dfz(s.fz), dpi);
@@ -253,7 +256,7 @@ impl MagicFormula {
             a,
             b,
             stiffness,
-            cz_secant: forces.fz / rho,
+            cz_secant: fz_cz / rho,
             sigma_x,
             sigma_y,
         }
