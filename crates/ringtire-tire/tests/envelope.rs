@@ -374,3 +374,26 @@ fn bad_parameters_and_inputs_are_rejected_or_harmless() {
     let q = env.update(&road, &pose(0.99, 0.0, 0.0, 10.0), f64::NAN, f64::INFINITY);
     assert!(q.p_ER_E.z.is_finite() && q.n_R_E.z.is_finite());
 }
+
+struct Saddle {
+    k: f64,
+}
+impl Road for Saddle {
+    fn height(&self, x: f64, y: f64) -> f64 {
+        self.k * (x - 1.0) * y
+    }
+}
+
+/// On the twisted road z = k·(x − 1)·y each row is a line of slope k·y_j, so every cam
+/// of a row lifts by the same amount L(k·y_j): the forward slope is exactly k·y_j per row
+/// and the twist ∂(tan βy)/∂y is exactly k.
+#[test]
+fn twisted_road_gives_its_twist() {
+    let k = 0.5;
+    let road = Saddle { k };
+    let mut env = Enveloper::new(EnvelopeParams::tno_205_60r15(), B).unwrap();
+    env.update(&road, &pose(1.0, 0.0, 0.0, 10.0), A, B);
+    let e = env.envelope();
+    assert!((e.twist - k).abs() < 1e-9, "twist {}", e.twist);
+    assert!(e.beta_y.abs() < 1e-12);
+}

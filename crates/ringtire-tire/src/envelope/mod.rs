@@ -86,6 +86,10 @@ pub struct Envelope {
     pub d_beta_y_dt: f64,
     /// Effective road curvature d²z/dx² along the heading [1/m] (positive concave up).
     pub curvature: f64,
+    /// Twist of the effective road ∂(tan βy)/∂y [1/m]: the forward slope of the left
+    /// rows minus the right, per metre of width (an oblique obstacle's yaw input;
+    /// diagnostic, not part of seed Eq. 1).
+    pub twist: f64,
     /// Front–rear cam spacing l_s used [m].
     pub spacing: f64,
     /// Distance travelled along the path, the cache coordinate [m].
@@ -434,19 +438,21 @@ impl Enveloper {
         let h = self.fine_step;
         let (mut moment, mut parabola) = (0.0, 0.0);
         let (mut zr, mut zf, mut dzr, mut dzf) = (0.0, 0.0, 0.0, 0.0);
+        let (mut yr, mut yf) = (0.0, 0.0);
         for (k, &ck) in self.parabola_weights.iter().enumerate() {
             let u = self.cam_x(k, spacing) / h;
             let n = floor_index(u);
             let t = u - n as f64;
             let (a, b) = (self.nodes.slot(n), self.nodes.slot(n + 1));
             let sum = a[nw] + t * (b[nw] - a[nw]);
-            moment += a[nw + 1] + t * (b[nw + 1] - a[nw + 1]);
+            let ym = a[nw + 1] + t * (b[nw + 1] - a[nw + 1]);
+            moment += ym;
             parabola += ck * sum;
             if k == 0 {
-                (zr, dzr) = (sum, (b[nw] - a[nw]) / h);
+                (zr, dzr, yr) = (sum, (b[nw] - a[nw]) / h, ym);
             }
             if k == nl - 1 {
-                (zf, dzf) = (sum, (b[nw] - a[nw]) / h);
+                (zf, dzf, yf) = (sum, (b[nw] - a[nw]) / h, ym);
             }
         }
         let (zf, zr, dzf, dzr) = (zf * inv_nw, zr * inv_nw, dzf * inv_nw, dzr * inv_nw);
@@ -467,6 +473,11 @@ impl Enveloper {
             beta_x: tan_x.atan(),
             d_beta_y_dt: d_tan_y_dt / (1.0 + tan_y * tan_y),
             curvature: parabola * inv_nw / (spacing * spacing),
+            twist: if self.rows_yy > 0.0 {
+                (yf - yr) / (spacing * self.rows_yy)
+            } else {
+                0.0
+            },
             spacing,
             travel: self.travel,
         };
