@@ -45,13 +45,20 @@ pub struct Sampler {
 impl Sampler {
     /// A sampler with `period` [s], first sample at time 0.
     pub fn new(period: f64) -> Self {
-        Self { period: period.max(1e-6), next: f64::NEG_INFINITY }
+        Self {
+            period: period.max(1e-6),
+            next: f64::NEG_INFINITY,
+        }
     }
 
     /// True when a sample is due at `time` (and schedules the next one).
     pub fn due(&mut self, time: f64) -> bool {
         if time + 1e-12 >= self.next {
-            self.next = if self.next.is_finite() { self.next + self.period } else { time + self.period };
+            self.next = if self.next.is_finite() {
+                self.next + self.period
+            } else {
+                time + self.period
+            };
             if self.next <= time {
                 self.next = time + self.period;
             }

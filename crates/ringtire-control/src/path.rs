@@ -32,7 +32,14 @@ pub struct CircleFollower {
 impl CircleFollower {
     /// A follower for a circle through the vehicle's start point, tangent to its heading:
     /// `start` = (x, y), `yaw` the heading [rad].
-    pub fn through(start: [f64; 2], yaw: f64, radius: f64, wheelbase: f64, steering_ratio: f64, period: f64) -> Self {
+    pub fn through(
+        start: [f64; 2],
+        yaw: f64,
+        radius: f64,
+        wheelbase: f64,
+        steering_ratio: f64,
+        period: f64,
+    ) -> Self {
         let centre = [start[0] - radius * yaw.sin(), start[1] + radius * yaw.cos()];
         Self {
             centre,
@@ -57,9 +64,15 @@ impl CircleFollower {
         let speed = m.speed.max(1.0);
         let preview = (speed * self.preview_time).clamp(2.0, 1.5 * r);
         // Angle of the vehicle about the centre, then the previewed point on the circle.
-        let (dx, dy) = (m.position[0] - self.centre[0], m.position[1] - self.centre[1]);
+        let (dx, dy) = (
+            m.position[0] - self.centre[0],
+            m.position[1] - self.centre[1],
+        );
         let theta = dy.atan2(dx) + dir * preview / r;
-        let target = [self.centre[0] + r * theta.cos(), self.centre[1] + r * theta.sin()];
+        let target = [
+            self.centre[0] + r * theta.cos(),
+            self.centre[1] + r * theta.sin(),
+        ];
         let bearing = (target[1] - m.position[1]).atan2(target[0] - m.position[0]);
         let eta = wrap(bearing - m.yaw);
         let curvature = 2.0 * eta.sin() / preview;
@@ -89,7 +102,14 @@ mod tests {
         let k_us = 2.0f64.to_radians() / 9.81;
         let (mut max_err, mut yaw_rate): (f64, f64) = (0.0, 0.0);
         for k in 0..20000 {
-            let m = Measurements { time: k as f64 * h, position: [x, y], yaw, speed: v, yaw_rate, ..Default::default() };
+            let m = Measurements {
+                time: k as f64 * h,
+                position: [x, y],
+                yaw,
+                speed: v,
+                yaw_rate,
+                ..Default::default()
+            };
             let sw = c.update(&m);
             let delta = sw / ratio;
             // Steady-state understeer: δ = L κ + K_us · V² κ.

@@ -50,15 +50,22 @@ impl SpeedController {
         }
         let error = target - m.speed;
         let unclamped = target_rate + self.kp * error + self.ki * self.integral;
-        let saturated = !(-self.decel_per_pressure * 20e6..=self.accel_per_throttle).contains(&unclamped);
+        let saturated =
+            !(-self.decel_per_pressure * 20e6..=self.accel_per_throttle).contains(&unclamped);
         if !saturated || unclamped.signum() != error.signum() {
             self.integral += error * self.sampler.period();
         }
         let demand = target_rate + self.kp * error + self.ki * self.integral;
         self.held = if demand >= 0.0 {
-            SpeedCommand { throttle: (demand / self.accel_per_throttle).clamp(0.0, 1.0), brake_pressure: 0.0 }
+            SpeedCommand {
+                throttle: (demand / self.accel_per_throttle).clamp(0.0, 1.0),
+                brake_pressure: 0.0,
+            }
         } else {
-            SpeedCommand { throttle: 0.0, brake_pressure: -demand / self.decel_per_pressure }
+            SpeedCommand {
+                throttle: 0.0,
+                brake_pressure: -demand / self.decel_per_pressure,
+            }
         };
         self.held
     }
@@ -74,7 +81,11 @@ mod tests {
         let mut c = SpeedController::new(0.01);
         let (mut v, h) = (10.0, 0.001);
         for k in 0..20000 {
-            let m = Measurements { time: k as f64 * h, speed: v, ..Default::default() };
+            let m = Measurements {
+                time: k as f64 * h,
+                speed: v,
+                ..Default::default()
+            };
             let cmd = c.update(&m, 15.0, 0.0);
             let accel = cmd.throttle * 3.0 - cmd.brake_pressure * 9.81 / 10e6 - 0.3;
             v += h * accel;

@@ -239,18 +239,39 @@ impl VehicleFile {
         };
         let s = &self.steering;
         let steering = SteeringParams {
-            rack_gain: positive("steering.rack_gain_mm_per_sw_deg", s.rack_gain_mm_per_sw_deg)? * MM / DEG,
-            column_stiffness: positive("steering.column_stiffness_nm_per_deg", s.column_stiffness_nm_per_deg)? / DEG,
+            rack_gain: positive(
+                "steering.rack_gain_mm_per_sw_deg",
+                s.rack_gain_mm_per_sw_deg,
+            )? * MM
+                / DEG,
+            column_stiffness: positive(
+                "steering.column_stiffness_nm_per_deg",
+                s.column_stiffness_nm_per_deg,
+            )? / DEG,
             mechanical_trail: finite("steering.mechanical_trail_m", s.mechanical_trail_m)?,
             rack_travel: positive("steering.rack_travel_mm", s.rack_travel_mm)? * MM,
-            inner: Table::scaled("steering.inner_wheel_deg", &s.rack_mm, MM, &s.inner_wheel_deg, DEG)?,
-            outer: Table::scaled("steering.outer_wheel_deg", &s.rack_mm, MM, &s.outer_wheel_deg, DEG)?,
+            inner: Table::scaled(
+                "steering.inner_wheel_deg",
+                &s.rack_mm,
+                MM,
+                &s.inner_wheel_deg,
+                DEG,
+            )?,
+            outer: Table::scaled(
+                "steering.outer_wheel_deg",
+                &s.rack_mm,
+                MM,
+                &s.outer_wheel_deg,
+                DEG,
+            )?,
         };
         let b = &self.brakes;
         let mpa = 1e6;
         let brakes = BrakeParams {
-            front_gain: non_negative("brakes.front_torque_nm_per_mpa", b.front_torque_nm_per_mpa)? / mpa,
-            rear_gain: non_negative("brakes.rear_torque_nm_per_mpa", b.rear_torque_nm_per_mpa)? / mpa,
+            front_gain: non_negative("brakes.front_torque_nm_per_mpa", b.front_torque_nm_per_mpa)?
+                / mpa,
+            rear_gain: non_negative("brakes.rear_torque_nm_per_mpa", b.rear_torque_nm_per_mpa)?
+                / mpa,
             lag: positive("brakes.hydraulic_lag_s", b.hydraulic_lag_s)?,
             max_pressure: positive("brakes.max_pressure_mpa", b.max_pressure_mpa)? * mpa,
         };
@@ -266,10 +287,13 @@ impl VehicleFile {
                 reason: "needs at least one gear".into(),
             });
         }
-        if d.upshift_speed_kmh.len() != d.shift_pedal.len() || d.downshift_offset_kmh.len() != d.shift_pedal.len() {
+        if d.upshift_speed_kmh.len() != d.shift_pedal.len()
+            || d.downshift_offset_kmh.len() != d.shift_pedal.len()
+        {
             return Err(VehicleError::BadTable {
                 key: "driveline.upshift_speed_kmh".into(),
-                reason: "needs one row per entry of shift_pedal (and so does downshift_offset_kmh)".into(),
+                reason: "needs one row per entry of shift_pedal (and so does downshift_offset_kmh)"
+                    .into(),
             });
         }
         let mut upshift = Vec::new();
@@ -279,29 +303,62 @@ impl VehicleFile {
                 if row.len() != gears.len() - 1 {
                     return Err(VehicleError::BadTable {
                         key: "driveline.upshift_speed_kmh".into(),
-                        reason: format!("each row needs {} shift speeds (one per upshift)", gears.len() - 1),
+                        reason: format!(
+                            "each row needs {} shift speeds (one per upshift)",
+                            gears.len() - 1
+                        ),
                     });
                 }
                 speeds.push(row[shift]);
             }
-            upshift.push(Table::scaled("driveline.upshift_speed_kmh", &d.shift_pedal, 1.0, &speeds, KMH)?);
+            upshift.push(Table::scaled(
+                "driveline.upshift_speed_kmh",
+                &d.shift_pedal,
+                1.0,
+                &speeds,
+                KMH,
+            )?);
         }
         let driveline = DrivelineParams {
-            full_throttle: Table::scaled("driveline.full_throttle_torque_nm", &d.engine_speed_rpm, RPM, &d.full_throttle_torque_nm, 1.0)?,
-            closed_throttle: Table::scaled("driveline.closed_throttle_torque_nm", &d.engine_speed_rpm, RPM, &d.closed_throttle_torque_nm, 1.0)?,
+            full_throttle: Table::scaled(
+                "driveline.full_throttle_torque_nm",
+                &d.engine_speed_rpm,
+                RPM,
+                &d.full_throttle_torque_nm,
+                1.0,
+            )?,
+            closed_throttle: Table::scaled(
+                "driveline.closed_throttle_torque_nm",
+                &d.engine_speed_rpm,
+                RPM,
+                &d.closed_throttle_torque_nm,
+                1.0,
+            )?,
             idle_speed: positive("driveline.idle_speed_rpm", d.idle_speed_rpm)? * RPM,
             max_speed: positive("driveline.max_speed_rpm", d.max_speed_rpm)? * RPM,
             gear_ratios: gears,
             final_drive: positive("driveline.final_drive_ratio", d.final_drive_ratio)?,
             efficiency: positive("driveline.efficiency", d.efficiency)?.min(1.0),
             upshift,
-            downshift_offset: Table::scaled("driveline.downshift_offset_kmh", &d.shift_pedal, 1.0, &d.downshift_offset_kmh, KMH)?,
-            min_time_between_shifts: non_negative("driveline.min_time_between_shifts_s", d.min_time_between_shifts_s)?,
+            downshift_offset: Table::scaled(
+                "driveline.downshift_offset_kmh",
+                &d.shift_pedal,
+                1.0,
+                &d.downshift_offset_kmh,
+                KMH,
+            )?,
+            min_time_between_shifts: non_negative(
+                "driveline.min_time_between_shifts_s",
+                d.min_time_between_shifts_s,
+            )?,
         };
         let aero = AeroParams {
             enabled: self.aero.enabled,
             drag_area: non_negative("aero.drag_area_m2", self.aero.drag_area_m2)?,
-            air_density: non_negative("aero.air_density_kg_per_m3", self.aero.air_density_kg_per_m3)?,
+            air_density: non_negative(
+                "aero.air_density_kg_per_m3",
+                self.aero.air_density_kg_per_m3,
+            )?,
         };
         Ok(VehicleParams {
             name: self.name.clone(),
@@ -324,32 +381,90 @@ impl AxleFile {
         let kinematics = Kinematics {
             camber: Table::scaled(&kin_key("camber_deg"), &k.travel_mm, MM, &k.camber_deg, DEG)?,
             toe_in: Table::scaled(&kin_key("toe_in_deg"), &k.travel_mm, MM, &k.toe_in_deg, DEG)?,
-            contact_lateral: Table::scaled(&kin_key("contact_lateral_outward_mm"), &k.travel_mm, MM, &k.contact_lateral_outward_mm, MM)?,
-            contact_longitudinal: Table::scaled(&kin_key("contact_longitudinal_mm"), &k.travel_mm, MM, &k.contact_longitudinal_mm, MM)?,
+            contact_lateral: Table::scaled(
+                &kin_key("contact_lateral_outward_mm"),
+                &k.travel_mm,
+                MM,
+                &k.contact_lateral_outward_mm,
+                MM,
+            )?,
+            contact_longitudinal: Table::scaled(
+                &kin_key("contact_longitudinal_mm"),
+                &k.travel_mm,
+                MM,
+                &k.contact_longitudinal_mm,
+                MM,
+            )?,
         };
         let c = &self.compliance;
         let per_kn = DEG / 1000.0;
         let compliance = Compliance {
-            steer_per_lateral: finite(&key("compliance.steer_deg_per_kn_lateral"), c.steer_deg_per_kn_lateral)? * per_kn,
-            camber_per_lateral: finite(&key("compliance.camber_deg_per_kn_lateral"), c.camber_deg_per_kn_lateral)? * per_kn,
-            toe_in_per_braking: finite(&key("compliance.toe_in_deg_per_kn_braking"), c.toe_in_deg_per_kn_braking)? * per_kn,
+            steer_per_lateral: finite(
+                &key("compliance.steer_deg_per_kn_lateral"),
+                c.steer_deg_per_kn_lateral,
+            )? * per_kn,
+            camber_per_lateral: finite(
+                &key("compliance.camber_deg_per_kn_lateral"),
+                c.camber_deg_per_kn_lateral,
+            )? * per_kn,
+            toe_in_per_braking: finite(
+                &key("compliance.toe_in_deg_per_kn_braking"),
+                c.toe_in_deg_per_kn_braking,
+            )? * per_kn,
             lag: positive(&key("compliance.lag_s"), c.lag_s)?,
         };
         Ok(AxleParams {
             track: positive(&key("track_m"), self.track_m)?,
-            unsprung_mass: positive(&key("unsprung_mass_without_tire_kg"), self.unsprung_mass_without_tire_kg)?,
-            spin_inertia: positive(&key("wheel_spin_inertia_without_tire_kgm2"), self.wheel_spin_inertia_without_tire_kgm2)?,
-            wheel_centre_height: positive(&key("wheel_centre_height_m"), self.wheel_centre_height_m)?,
+            unsprung_mass: positive(
+                &key("unsprung_mass_without_tire_kg"),
+                self.unsprung_mass_without_tire_kg,
+            )?,
+            spin_inertia: positive(
+                &key("wheel_spin_inertia_without_tire_kgm2"),
+                self.wheel_spin_inertia_without_tire_kgm2,
+            )?,
+            wheel_centre_height: positive(
+                &key("wheel_centre_height_m"),
+                self.wheel_centre_height_m,
+            )?,
             tire_pressure: positive(&key("tire_pressure_bar"), self.tire_pressure_bar)? * 1e5,
             spring_ratio: positive(&key("spring_motion_ratio"), self.spring_motion_ratio)?,
-            spring: Table::scaled(&key("spring_force_n"), &self.spring_compression_mm, MM, &self.spring_force_n, 1.0)?,
+            spring: Table::scaled(
+                &key("spring_force_n"),
+                &self.spring_compression_mm,
+                MM,
+                &self.spring_force_n,
+                1.0,
+            )?,
             damper_ratio: positive(&key("damper_motion_ratio"), self.damper_motion_ratio)?,
-            damper: Table::new(&key("damper_force_n"), self.damper_velocity_mps.clone(), self.damper_force_n.clone())?,
-            bump_clearance: non_negative(&key("bump_stop_clearance_mm"), self.bump_stop_clearance_mm)? * MM,
-            bump_stop: Table::scaled(&key("bump_stop_force_n"), &self.bump_stop_compression_mm, MM, &self.bump_stop_force_n, 1.0)?,
-            rebound_clearance: non_negative(&key("rebound_stop_clearance_mm"), self.rebound_stop_clearance_mm)? * MM,
-            rebound_stiffness: non_negative(&key("rebound_stop_stiffness_n_per_mm"), self.rebound_stop_stiffness_n_per_mm)? / MM,
-            anti_roll_bar: non_negative(&key("anti_roll_bar_nm_per_deg"), self.anti_roll_bar_nm_per_deg)? / DEG,
+            damper: Table::new(
+                &key("damper_force_n"),
+                self.damper_velocity_mps.clone(),
+                self.damper_force_n.clone(),
+            )?,
+            bump_clearance: non_negative(
+                &key("bump_stop_clearance_mm"),
+                self.bump_stop_clearance_mm,
+            )? * MM,
+            bump_stop: Table::scaled(
+                &key("bump_stop_force_n"),
+                &self.bump_stop_compression_mm,
+                MM,
+                &self.bump_stop_force_n,
+                1.0,
+            )?,
+            rebound_clearance: non_negative(
+                &key("rebound_stop_clearance_mm"),
+                self.rebound_stop_clearance_mm,
+            )? * MM,
+            rebound_stiffness: non_negative(
+                &key("rebound_stop_stiffness_n_per_mm"),
+                self.rebound_stop_stiffness_n_per_mm,
+            )? / MM,
+            anti_roll_bar: non_negative(
+                &key("anti_roll_bar_nm_per_deg"),
+                self.anti_roll_bar_nm_per_deg,
+            )? / DEG,
             static_camber: finite(&key("static_camber_deg"), self.static_camber_deg)? * DEG,
             static_toe_in: finite(&key("static_toe_in_deg"), self.static_toe_in_deg)? * DEG,
             kinematics,

@@ -4,6 +4,7 @@
 //! wheel (seed "Vehicle Modeling"; `docs/vehicle.md`).
 #![warn(missing_docs)]
 
+pub mod bench;
 pub mod brakes;
 pub mod config;
 pub mod driveline;

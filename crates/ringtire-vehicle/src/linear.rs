@@ -15,6 +15,9 @@
 //! First-order effects only: load-transfer changes of cornering stiffness are
 //! second order in a_y and are left out, as in the classical theory.
 
+// The per-wheel loop indexes several per-wheel arrays at once.
+#![allow(clippy::needless_range_loop)]
+
 use crate::params::VehicleParams;
 use crate::steering::overall_ratio;
 use crate::vehicle::{GRAVITY, Vehicle};
@@ -55,14 +58,26 @@ fn coefficients<T: Tire>(tire: &T, input: &TireInput) -> TireCoefficients {
     let eps = 1e-4;
     let rotated = |axis: Vec3, angle: f64| {
         let r = Rot3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle);
-        TireInput { r_EC: r * input.r_EC, ..*input }
+        TireInput {
+            r_EC: r * input.r_EC,
+            ..*input
+        }
     };
     let heading = input.r_EC * Vec3::x();
-    let (sp, sm) = (eval(&rotated(Vec3::z(), eps)), eval(&rotated(Vec3::z(), -eps)));
+    let (sp, sm) = (
+        eval(&rotated(Vec3::z(), eps)),
+        eval(&rotated(Vec3::z(), -eps)),
+    );
     let (rp, rm) = (eval(&rotated(heading, eps)), eval(&rotated(heading, -eps)));
     let dz = 1e-4;
-    let down = TireInput { p_EC_E: input.p_EC_E - Vec3::z() * dz, ..*input };
-    let up = TireInput { p_EC_E: input.p_EC_E + Vec3::z() * dz, ..*input };
+    let down = TireInput {
+        p_EC_E: input.p_EC_E - Vec3::z() * dz,
+        ..*input
+    };
+    let up = TireInput {
+        p_EC_E: input.p_EC_E + Vec3::z() * dz,
+        ..*input
+    };
     TireCoefficients {
         c_steer: (sp.fy - sm.fy) / (2.0 * eps),
         c_roll: (rp.fy - rm.fy) / (2.0 * eps),
@@ -73,10 +88,14 @@ fn coefficients<T: Tire>(tire: &T, input: &TireInput) -> TireCoefficients {
 }
 
 /// Linear gradients of `vehicle` at its current (static, straight-running) state on `planes`.
-pub fn steady_state_gradients<T: Tire>(vehicle: &Vehicle<T>, planes: &[EffectivePlane; 4]) -> LinearGradients {
+pub fn steady_state_gradients<T: Tire>(
+    vehicle: &Vehicle<T>,
+    planes: &[EffectivePlane; 4],
+) -> LinearGradients {
     let p: &VehicleParams = vehicle.params();
     let inputs = vehicle.tire_inputs(planes);
-    let coef: [TireCoefficients; 4] = std::array::from_fn(|i| coefficients(vehicle.tire(), &inputs[i]));
+    let coef: [TireCoefficients; 4] =
+        std::array::from_fn(|i| coefficients(vehicle.tire(), &inputs[i]));
     let ms = p.mass.mass;
     let m = vehicle.total_mass();
     let l = p.mass.wheelbase;
@@ -130,10 +149,16 @@ pub fn steady_state_gradients<T: Tire>(vehicle: &Vehicle<T>, planes: &[Effective
             let g0 = (cf.c_steer * (roll_steer - x * curvature) + cf.c_roll * roll_camber) / denom;
             // Mz = N·ψ + Nθ·θ with ψ = (Fy − Kθ θ)/C, θ = roll_camber + c_γ Fy.
             let psi_of = |fy0: f64, fyv: Vector3<f64>| {
-                let theta = (roll_camber + c.camber_per_lateral * fy0, c.camber_per_lateral * fyv);
+                let theta = (
+                    roll_camber + c.camber_per_lateral * fy0,
+                    c.camber_per_lateral * fyv,
+                );
                 let psi0 = (fy0 - cf.c_roll * theta.0) / cf.c_steer;
                 let psiv = (fyv - cf.c_roll * theta.1) / cf.c_steer;
-                (cf.n_steer * psi0 + cf.n_roll * theta.0, cf.n_steer * psiv + cf.n_roll * theta.1)
+                (
+                    cf.n_steer * psi0 + cf.n_roll * theta.0,
+                    cf.n_steer * psiv + cf.n_roll * theta.1,
+                )
             };
             let (n0, nv) = psi_of(g0, g);
             f_lat = (f_lat.0 + g, f_lat.1 + g0);
@@ -157,5 +182,10 @@ pub fn steady_state_gradients<T: Tire>(vehicle: &Vehicle<T>, planes: &[Effective
     let cf = 2.0 * coef[0].c_steer;
     let cr = 2.0 * coef[2].c_steer;
     let tire_only = m * b_t / l / cf - m * a_t / l / cr;
-    LinearGradients { understeer, path_term, roll, tire_only }
+    LinearGradients {
+        understeer,
+        path_term,
+        roll,
+        tire_only,
+    }
 }

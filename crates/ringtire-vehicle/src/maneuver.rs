@@ -7,11 +7,11 @@
 //! path follower (`ringtire_control`). Controllers are sampled with their own period and
 //! hold their output in between (zero-order hold).
 
+use crate::VehicleParams;
 use crate::error::VehicleError;
 use crate::steering::overall_ratio;
 use crate::table::Table;
 use crate::vehicle::Controls;
-use crate::VehicleParams;
 use ringtire_control::{CircleFollower, Measurements, SpeedController};
 use serde::Deserialize;
 use std::path::PathBuf;
@@ -137,7 +137,12 @@ pub struct ManeuverConfig {
 
 enum Steering {
     Open(Table),
-    Sine { start: f64, amplitude: f64, frequency: f64, cycles: f64 },
+    Sine {
+        start: f64,
+        amplitude: f64,
+        frequency: f64,
+        cycles: f64,
+    },
     Circle(CircleFollower),
 }
 
@@ -155,7 +160,11 @@ pub struct Maneuver {
 /// A step from 0 to `value` starting at `start` with a linear ramp of `ramp` [s].
 fn step_table(key: &str, start: f64, ramp: f64, value: f64) -> Result<Table, VehicleError> {
     let ramp = ramp.max(1e-6);
-    Table::new_linear(key, vec![start - 1.0, start, start + ramp, start + ramp + 1.0], vec![0.0, 0.0, value, value])
+    Table::new_linear(
+        key,
+        vec![start - 1.0, start, start + ramp, start + ramp + 1.0],
+        vec![0.0, 0.0, value, value],
+    )
 }
 
 /// Value of a schedule at `t`.
@@ -166,35 +175,96 @@ fn linear(t_table: &Table, t: f64) -> f64 {
 impl ManeuverConfig {
     /// Parse `[maneuver]` from TOML text.
     pub fn from_toml_str(text: &str, path: &str) -> Result<Self, VehicleError> {
-        toml::from_str(text).map_err(|e| VehicleError::Parse { path: path.into(), message: e.to_string().trim().replace('\n', " ") })
+        toml::from_str(text).map_err(|e| VehicleError::Parse {
+            path: path.into(),
+            message: e.to_string().trim().replace('\n', " "),
+        })
     }
 }
 
 impl Maneuver {
     /// Build the driver for `config` on a vehicle with `params`, starting at `initial`.
-    pub fn new(config: &ManeuverConfig, params: &VehicleParams, initial: &Measurements) -> Result<Self, VehicleError> {
+    pub fn new(
+        config: &ManeuverConfig,
+        params: &VehicleParams,
+        initial: &Measurements,
+    ) -> Result<Self, VehicleError> {
         let period = config.controller_period_s;
         if !(period.is_finite() && period > 0.0) {
-            return Err(VehicleError::BadParameter { key: "maneuver.controller_period_s".into(), value: period, expected: "a period > 0".into() });
+            return Err(VehicleError::BadParameter {
+                key: "maneuver.controller_period_s".into(),
+                value: period,
+                expected: "a period > 0".into(),
+            });
         }
         let steering = match &config.steering {
             SteeringInput::None => Steering::Open(step_table("maneuver.steering", 0.0, 1.0, 0.0)?),
-            SteeringInput::Step { start_s, ramp_s, angle_deg } => Steering::Open(step_table("maneuver.steering.angle_deg", *start_s, *ramp_s, angle_deg * DEG)?),
-            SteeringInput::Table { time_s, angle_deg } => Steering::Open(linear_table("maneuver.steering.angle_deg", time_s, angle_deg, DEG)?),
-            SteeringInput::Sine { start_s, amplitude_deg, frequency_hz, cycles } => Steering::Sine { start: *start_s, amplitude: amplitude_deg * DEG, frequency: *frequency_hz, cycles: *cycles },
-            SteeringInput::Circle { radius_m, preview_s } => {
+            SteeringInput::Step {
+                start_s,
+                ramp_s,
+                angle_deg,
+            } => Steering::Open(step_table(
+                "maneuver.steering.angle_deg",
+                *start_s,
+                *ramp_s,
+                angle_deg * DEG,
+            )?),
+            SteeringInput::Table { time_s, angle_deg } => Steering::Open(linear_table(
+                "maneuver.steering.angle_deg",
+                time_s,
+                angle_deg,
+                DEG,
+            )?),
+            SteeringInput::Sine {
+                start_s,
+                amplitude_deg,
+                frequency_hz,
+                cycles,
+            } => Steering::Sine {
+                start: *start_s,
+                amplitude: amplitude_deg * DEG,
+                frequency: *frequency_hz,
+                cycles: *cycles,
+            },
+            SteeringInput::Circle {
+                radius_m,
+                preview_s,
+            } => {
                 if !(radius_m.is_finite() && radius_m.abs() > 1.0) {
-                    return Err(VehicleError::BadParameter { key: "maneuver.steering.radius_m".into(), value: *radius_m, expected: "|radius| > 1 m".into() });
+                    return Err(VehicleError::BadParameter {
+                        key: "maneuver.steering.radius_m".into(),
+                        value: *radius_m,
+                        expected: "|radius| > 1 m".into(),
+                    });
                 }
-                let mut f = CircleFollower::through(initial.position, initial.yaw, *radius_m, params.mass.wheelbase, overall_ratio(&params.steering), period);
+                let mut f = CircleFollower::through(
+                    initial.position,
+                    initial.yaw,
+                    *radius_m,
+                    params.mass.wheelbase,
+                    overall_ratio(&params.steering),
+                    period,
+                );
                 f.preview_time = *preview_s;
                 Steering::Circle(f)
             }
         };
         let brake = match &config.brake {
             BrakeInput::None => step_table("maneuver.brake", 0.0, 1.0, 0.0)?,
-            BrakeInput::Step { start_s, ramp_s, pressure_bar } => step_table("maneuver.brake.pressure_bar", *start_s, *ramp_s, pressure_bar * BAR)?,
-            BrakeInput::Table { time_s, pressure_bar } => linear_table("maneuver.brake.pressure_bar", time_s, pressure_bar, BAR)?,
+            BrakeInput::Step {
+                start_s,
+                ramp_s,
+                pressure_bar,
+            } => step_table(
+                "maneuver.brake.pressure_bar",
+                *start_s,
+                *ramp_s,
+                pressure_bar * BAR,
+            )?,
+            BrakeInput::Table {
+                time_s,
+                pressure_bar,
+            } => linear_table("maneuver.brake.pressure_bar", time_s, pressure_bar, BAR)?,
         };
         Ok(Self {
             steering,
@@ -212,9 +282,18 @@ impl Maneuver {
         let t = m.time;
         let sw = match &mut self.steering {
             Steering::Open(table) => linear(table, t),
-            Steering::Sine { start, amplitude, frequency, cycles } => {
+            Steering::Sine {
+                start,
+                amplitude,
+                frequency,
+                cycles,
+            } => {
                 let phase = (t - *start) * *frequency;
-                if phase > 0.0 && phase < *cycles { *amplitude * (std::f64::consts::TAU * phase).sin() } else { 0.0 }
+                if phase > 0.0 && phase < *cycles {
+                    *amplitude * (std::f64::consts::TAU * phase).sin()
+                } else {
+                    0.0
+                }
             }
             Steering::Circle(f) => f.update(m),
         };
@@ -224,9 +303,19 @@ impl Maneuver {
             SpeedInput::None => (None, 0.0),
             SpeedInput::Hold => (Some(self.initial_speed), 0.0),
             SpeedInput::Target { speed_kmh } => (Some(speed_kmh / 3.6), 0.0),
-            SpeedInput::Ramp { accel_mps2, max_speed_kmh } => {
+            SpeedInput::Ramp {
+                accel_mps2,
+                max_speed_kmh,
+            } => {
                 let v = (self.initial_speed + accel_mps2 * t).min(max_speed_kmh / 3.6);
-                (Some(v), if v < max_speed_kmh / 3.6 { accel_mps2 } else { 0.0 })
+                (
+                    Some(v),
+                    if v < max_speed_kmh / 3.6 {
+                        accel_mps2
+                    } else {
+                        0.0
+                    },
+                )
             }
         };
         let (throttle, controller_brake) = match target {
@@ -236,12 +325,19 @@ impl Maneuver {
             }
             _ => (0.0, 0.0),
         };
-        Controls { steering_wheel_angle: sw, throttle, brake_pressure: [pressure.max(controller_brake); 4] }
+        Controls {
+            steering_wheel_angle: sw,
+            throttle,
+            brake_pressure: [pressure.max(controller_brake); 4],
+        }
     }
 
     /// True when the run should end (the vehicle has stopped after braking).
     pub fn finished(&self, m: &Measurements) -> bool {
-        self.stop_when_stopped && self.brake_started && m.speed.abs() < 0.01 && m.wheel_spin.iter().all(|w| w.abs() < 0.05)
+        self.stop_when_stopped
+            && self.brake_started
+            && m.speed.abs() < 0.01
+            && m.wheel_spin.iter().all(|w| w.abs() < 0.05)
     }
 }
 

@@ -21,7 +21,10 @@ pub struct RideMode {
 
 /// The four symmetric ride modes of `vehicle` at its current state on `planes`,
 /// lowest frequency first.
-pub fn ride_modes<T: Tire + Clone>(vehicle: &Vehicle<T>, planes: &[EffectivePlane; 4]) -> Vec<RideMode> {
+pub fn ride_modes<T: Tire + Clone>(
+    vehicle: &Vehicle<T>,
+    planes: &[EffectivePlane; 4],
+) -> Vec<RideMode> {
     let base = vehicle.clone();
     let accel = |q: &[f64; 4]| -> [f64; 4] {
         let mut v = base.clone();
@@ -52,18 +55,28 @@ pub fn ride_modes<T: Tire + Clone>(vehicle: &Vehicle<T>, planes: &[EffectivePlan
             let v_t = svd.v_t.expect("requested V^T");
             let (imin, _) = svd.singular_values.argmin();
             let shape = v_t.row(imin);
-            let (a, b) = (vehicle.params().mass.cg_to_front_axle, 2.0 * half_base - vehicle.params().mass.cg_to_front_axle);
+            let (a, b) = (
+                vehicle.params().mass.cg_to_front_axle,
+                2.0 * half_base - vehicle.params().mass.cg_to_front_axle,
+            );
             // Body motion at the axles vs absolute wheel motion (pitch + = nose down).
             let (body_f, body_r) = (shape[0] - a * shape[1], shape[0] + b * shape[1]);
             let (wheel_f, wheel_r) = (body_f + shape[2], body_r + shape[3]);
             let name = if body_f.abs().max(body_r.abs()) > wheel_f.abs().max(wheel_r.abs()) {
-                if shape[0].abs() > shape[1].abs() * half_base { "bounce" } else { "pitch" }
+                if shape[0].abs() > shape[1].abs() * half_base {
+                    "bounce"
+                } else {
+                    "pitch"
+                }
             } else if wheel_f.abs() > wheel_r.abs() {
                 "front_wheel_hop"
             } else {
                 "rear_wheel_hop"
             };
-            RideMode { name, frequency_hz: (-l).max(0.0).sqrt() / std::f64::consts::TAU }
+            RideMode {
+                name,
+                frequency_hz: (-l).max(0.0).sqrt() / std::f64::consts::TAU,
+            }
         })
         .collect();
     modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));

@@ -190,6 +190,6 @@ impl VehicleParams {
 
     /// +1 for a left wheel, −1 for a right wheel.
     pub fn side(i: usize) -> f64 {
-        if i % 2 == 0 { 1.0 } else { -1.0 }
+        if i.is_multiple_of(2) { 1.0 } else { -1.0 }
     }
 }

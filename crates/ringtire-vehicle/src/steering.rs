@@ -29,7 +29,11 @@ pub fn wheel_rate_gain(p: &SteeringParams, rack: f64) -> [f64; 2] {
     let x = rack.abs();
     let (i, o) = (p.inner.eval(x).1, p.outer.eval(x).1);
     let g = p.rack_gain;
-    if rack >= 0.0 { [g * i, g * o] } else { [g * o, g * i] }
+    if rack >= 0.0 {
+        [g * i, g * o]
+    } else {
+        [g * o, g * i]
+    }
 }
 
 /// Overall steering ratio on centre: steering-wheel angle / mean road-wheel angle [-].

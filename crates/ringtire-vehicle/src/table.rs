@@ -56,7 +56,12 @@ impl Table {
                 (w0 + w1) / (w0 / d0 + w1 / d1)
             };
         }
-        Ok(Self { x, y, slope, linear: false })
+        Ok(Self {
+            x,
+            y,
+            slope,
+            linear: false,
+        })
     }
 
     /// A table with straight lines between the points (time schedules of inputs),
@@ -71,7 +76,13 @@ impl Table {
     }
 
     /// A table scaled in x and y (unit conversion at the file boundary).
-    pub fn scaled(name: &str, x: &[f64], x_scale: f64, y: &[f64], y_scale: f64) -> Result<Self, VehicleError> {
+    pub fn scaled(
+        name: &str,
+        x: &[f64],
+        x_scale: f64,
+        y: &[f64],
+        y_scale: f64,
+    ) -> Result<Self, VehicleError> {
         Self::new(
             name,
             x.iter().map(|v| v * x_scale).collect(),
@@ -86,7 +97,10 @@ impl Table {
             return (self.y[0] + self.slope[0] * (x - self.x[0]), self.slope[0]);
         }
         if x >= self.x[n - 1] {
-            return (self.y[n - 1] + self.slope[n - 1] * (x - self.x[n - 1]), self.slope[n - 1]);
+            return (
+                self.y[n - 1] + self.slope[n - 1] * (x - self.x[n - 1]),
+                self.slope[n - 1],
+            );
         }
         let i = match self.x.binary_search_by(|v| v.total_cmp(&x)) {
             Ok(i) => return (self.y[i], self.slope[i]),
@@ -98,7 +112,12 @@ impl Table {
             let secant = (self.y[i + 1] - self.y[i]) / h;
             return (self.y[i] + secant * (x - self.x[i]), secant);
         }
-        let (y0, y1, m0, m1) = (self.y[i], self.y[i + 1], self.slope[i] * h, self.slope[i + 1] * h);
+        let (y0, y1, m0, m1) = (
+            self.y[i],
+            self.y[i + 1],
+            self.slope[i] * h,
+            self.slope[i + 1] * h,
+        );
         // Cubic Hermite basis.
         let s2 = s * s;
         let s3 = s2 * s;
@@ -134,13 +153,21 @@ mod tests {
         let t = Table::new("line", vec![-1.0, 0.0, 2.0, 3.0], vec![-2.0, 0.0, 4.0, 6.0]).unwrap();
         for x in [-3.0, -0.5, 0.0, 1.3, 2.9, 5.0] {
             let (y, dy) = t.eval(x);
-            assert!((y - 2.0 * x).abs() < 1e-12 && (dy - 2.0).abs() < 1e-12, "x {x}");
+            assert!(
+                (y - 2.0 * x).abs() < 1e-12 && (dy - 2.0).abs() < 1e-12,
+                "x {x}"
+            );
         }
     }
 
     #[test]
     fn monotone_data_give_a_monotone_c1_curve() {
-        let t = Table::new("d", vec![-1.0, -0.1, 0.0, 0.1, 1.0], vec![-1300.0, -260.0, 0.0, 130.0, 600.0]).unwrap();
+        let t = Table::new(
+            "d",
+            vec![-1.0, -0.1, 0.0, 0.1, 1.0],
+            vec![-1300.0, -260.0, 0.0, 130.0, 600.0],
+        )
+        .unwrap();
         let mut prev = t.value(-1.0);
         for k in 1..=2000 {
             let x = -1.0 + k as f64 * 1e-3;

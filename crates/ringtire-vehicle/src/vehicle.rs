@@ -18,7 +18,10 @@
 //! (semi-implicit) Euler for the mechanical states, linearly implicit wheel spin with
 //! the Moreau brake rule, exact exponential updates of the first-order lags.
 
-#![allow(non_snake_case)] // frame-explicit names (p_EC_E, q_EB), design.md §3
+#![allow(non_snake_case)]
+// frame-explicit names (p_EC_E, q_EB), design.md §3
+// Loops over the four wheels index several per-wheel arrays at once.
+#![allow(clippy::needless_range_loop)]
 
 use crate::brakes::{brake_torque, lag_update};
 use crate::driveline::{Gearbox, drive_torque};
@@ -33,6 +36,9 @@ use ringtire_tire::{EffectivePlane, Tire, TireInput, TireOutput};
 
 /// Gravitational acceleration [m/s²].
 pub const GRAVITY: f64 = 9.81;
+
+/// Steps between refreshes of a wheel's spin stiffness while it rolls freely.
+const SPIN_STIFFNESS_REFRESH: u32 = 8;
 
 /// Wheel names in the fixed order FL, FR, RL, RR.
 pub const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
@@ -70,7 +76,11 @@ pub struct InitialConditions {
 
 impl Default for InitialConditions {
     fn default() -> Self {
-        Self { speed: 0.0, position: [0.0; 2], yaw: 0.0 }
+        Self {
+            speed: 0.0,
+            position: [0.0; 2],
+            yaw: 0.0,
+        }
     }
 }
 
@@ -131,6 +141,9 @@ pub struct Vehicle<T: Tire> {
     corners: [Corner; 4],
     state: ChassisState,
     tire_state: [T::State; 4],
+    tire_rate: [T::State; 4],
+    spin_stiffness: [f64; 4],
+    spin_stiffness_age: [u32; 4],
     gearbox: Gearbox,
     time: f64,
     steering_wheel: f64,
@@ -153,27 +166,51 @@ fn skew(r: &Vec3) -> SMatrix<f64, 3, 3> {
 impl<T: Tire> Vehicle<T> {
     /// Build the vehicle at static equilibrium on `planes` (one per wheel), rolling
     /// freely at `init.speed`.
-    pub fn new(params: VehicleParams, tire: T, init: InitialConditions, planes: &[EffectivePlane; 4]) -> Result<Self, VehicleError> {
+    pub fn new(
+        params: VehicleParams,
+        tire: T,
+        init: InitialConditions,
+        planes: &[EffectivePlane; 4],
+    ) -> Result<Self, VehicleError> {
         if !(init.speed.is_finite() && init.speed >= 0.0) {
-            return Err(VehicleError::BadParameter { key: "speed".into(), value: init.speed, expected: "a finite speed >= 0".into() });
+            return Err(VehicleError::BadParameter {
+                key: "speed".into(),
+                value: init.speed,
+                expected: "a finite speed >= 0".into(),
+            });
         }
         let m = &params.mass;
         let rim = tire.rim_share();
         let b_s = m.wheelbase - m.cg_to_front_axle;
-        let mut corners = [Corner { design: Vec3::zeros(), mass: 0.0, spin_inertia: 0.0, spring_preload: 0.0, pressure: 0.0 }; 4];
+        let mut corners = [Corner {
+            design: Vec3::zeros(),
+            mass: 0.0,
+            spin_inertia: 0.0,
+            spring_preload: 0.0,
+            pressure: 0.0,
+        }; 4];
         let mut wheel_load = [0.0; 4];
         for (i, c) in corners.iter_mut().enumerate() {
             let axle = params.axle(i);
             let side = VehicleParams::side(i);
-            let (x, sprung_share) = if i < 2 { (m.cg_to_front_axle, b_s / m.wheelbase) } else { (-b_s, m.cg_to_front_axle / m.wheelbase) };
+            let (x, sprung_share) = if i < 2 {
+                (m.cg_to_front_axle, b_s / m.wheelbase)
+            } else {
+                (-b_s, m.cg_to_front_axle / m.wheelbase)
+            };
             let sprung_load = 0.5 * m.mass * GRAVITY * sprung_share;
-            let preload = spring_preload(axle, sprung_load).ok_or_else(|| VehicleError::BadParameter {
-                key: format!("{}.spring_force_n", if i < 2 { "front" } else { "rear" }),
-                value: sprung_load,
-                expected: "a spring table that reaches the static corner load".into(),
-            })?;
+            let preload =
+                spring_preload(axle, sprung_load).ok_or_else(|| VehicleError::BadParameter {
+                    key: format!("{}.spring_force_n", if i < 2 { "front" } else { "rear" }),
+                    value: sprung_load,
+                    expected: "a spring table that reaches the static corner load".into(),
+                })?;
             *c = Corner {
-                design: Vec3::new(x, side * 0.5 * axle.track, axle.wheel_centre_height - m.cg_height),
+                design: Vec3::new(
+                    x,
+                    side * 0.5 * axle.track,
+                    axle.wheel_centre_height - m.cg_height,
+                ),
                 mass: axle.unsprung_mass + rim.mass,
                 spin_inertia: axle.spin_inertia + rim.i_polar,
                 spring_preload: preload,
@@ -198,7 +235,13 @@ impl<T: Tire> Vehicle<T> {
                 compliance_force: [Vec3::zeros(); 4],
             },
             tire_state: [T::State::default(); 4],
-            gearbox: Gearbox { gear: 0, last_shift: f64::NEG_INFINITY },
+            tire_rate: [T::State::default(); 4],
+            spin_stiffness: [0.0; 4],
+            spin_stiffness_age: [u32::MAX; 4],
+            gearbox: Gearbox {
+                gear: 0,
+                last_shift: f64::NEG_INFINITY,
+            },
             time: 0.0,
             steering_wheel: 0.0,
             steering_rate: 0.0,
@@ -232,7 +275,12 @@ impl<T: Tire> Vehicle<T> {
 
     /// Place the body so every tire carries its static load with zero travel, and spin
     /// each wheel at its free-rolling speed.
-    fn settle(&mut self, init: InitialConditions, planes: &[EffectivePlane; 4], wheel_load: &[f64; 4]) -> Result<(), VehicleError> {
+    fn settle(
+        &mut self,
+        init: InitialConditions,
+        planes: &[EffectivePlane; 4],
+        wheel_load: &[f64; 4],
+    ) -> Result<(), VehicleError> {
         let heading = Vec3::new(init.yaw.cos(), init.yaw.sin(), 0.0);
         let r_yaw = Rot3::from_euler_angles(0.0, 0.0, init.yaw);
         let mut height = [0.0; 4];
@@ -258,16 +306,30 @@ impl<T: Tire> Vehicle<T> {
                 };
                 let (mut lo, mut hi) = (0.05, 1.5);
                 if fz(lo) < wheel_load[i] {
-                    return Err(VehicleError::NoEquilibrium(format!("tire {} cannot carry {:.0} N", WHEELS[i], wheel_load[i])));
+                    return Err(VehicleError::NoEquilibrium(format!(
+                        "tire {} cannot carry {:.0} N",
+                        WHEELS[i], wheel_load[i]
+                    )));
                 }
                 for _ in 0..60 {
                     let mid = 0.5 * (lo + hi);
-                    if fz(mid) > wheel_load[i] { lo = mid } else { hi = mid }
+                    if fz(mid) > wheel_load[i] {
+                        lo = mid
+                    } else {
+                        hi = mid
+                    }
                 }
                 h = 0.5 * (lo + hi);
                 let input = input_at(h, omega);
-                let out = self.tire.evaluate(&self.tire.initial_state(&input), &input).1;
-                omega = if out.contact.re > 0.0 { init.speed / out.contact.re } else { init.speed / h };
+                let out = self
+                    .tire
+                    .evaluate(&self.tire.initial_state(&input), &input)
+                    .1;
+                omega = if out.contact.re > 0.0 {
+                    init.speed / out.contact.re
+                } else {
+                    init.speed / h
+                };
             }
             height[i] = plane.p_ER_E.z + h;
             self.state.spin[i] = omega;
@@ -280,7 +342,10 @@ impl<T: Tire> Vehicle<T> {
         let z = hf + m.cg_to_front_axle * pitch.sin() - zf * pitch.cos();
         self.state.q_EB = UnitQuaternion::from_euler_angles(0.0, pitch, init.yaw);
         self.state.p_E.z = z;
-        self.state.v_B = self.state.q_EB.inverse_transform_vector(&(heading * init.speed));
+        self.state.v_B = self
+            .state
+            .q_EB
+            .inverse_transform_vector(&(heading * init.speed));
         for i in 0..4 {
             let input = self.tire_input(i, &self.state, planes[i], [0.0; 2]);
             self.tire_state[i] = self.tire.initial_state(&input);
@@ -289,36 +354,88 @@ impl<T: Tire> Vehicle<T> {
     }
 
     fn kin(&self, i: usize, s: f64) -> crate::suspension::CornerKinematics {
-        kinematics(self.params.axle(i), VehicleParams::side(i), self.corners[i].design, s)
+        kinematics(
+            self.params.axle(i),
+            VehicleParams::side(i),
+            self.corners[i].design,
+            s,
+        )
     }
 
     /// Steer angle (about body z) and camber rotation (about body x) of every wheel,
     /// the rack travel and the steer rates, from the state and the steering wheel.
     fn wheel_angles(&self, st: &ChassisState) -> ([f64; 4], [f64; 4], f64, [f64; 2]) {
+        let kins = std::array::from_fn(|i| self.kin(i, st.travel[i]));
+        self.wheel_angles_with(st, &kins)
+    }
+
+    fn wheel_angles_with(
+        &self,
+        st: &ChassisState,
+        kins: &[crate::suspension::CornerKinematics; 4],
+    ) -> ([f64; 4], [f64; 4], f64, [f64; 2]) {
         let p = &self.params;
         let trail = p.steering.mechanical_trail;
-        let m_kingpin: f64 = (0..2).map(|i| st.compliance_force[i].z - trail * st.compliance_force[i].y).sum();
+        let m_kingpin: f64 = (0..2)
+            .map(|i| st.compliance_force[i].z - trail * st.compliance_force[i].y)
+            .sum();
         let (front, rack) = road_wheel_angles(&p.steering, self.steering_wheel, m_kingpin);
         let gain = wheel_rate_gain(&p.steering, rack);
         let mut steer = [0.0; 4];
         let mut camber = [0.0; 4];
         for i in 0..4 {
             let c = &p.axle(i).compliance;
-            let kin = self.kin(i, st.travel[i]);
+            let kin = &kins[i];
             let f = st.compliance_force[i];
             let side = VehicleParams::side(i);
             let rack_steer = if i < 2 { front[i] } else { 0.0 };
-            steer[i] = rack_steer + kin.toe_steer + c.steer_per_lateral * f.y + side * c.toe_in_per_braking * f.x;
+            steer[i] = rack_steer
+                + kin.toe_steer
+                + c.steer_per_lateral * f.y
+                + side * c.toe_in_per_braking * f.x;
             camber[i] = kin.camber_rotation + c.camber_per_lateral * f.y;
         }
-        (steer, camber, rack, [gain[0] * self.steering_rate, gain[1] * self.steering_rate])
+        (
+            steer,
+            camber,
+            rack,
+            [gain[0] * self.steering_rate, gain[1] * self.steering_rate],
+        )
     }
 
-    fn tire_input(&self, i: usize, st: &ChassisState, plane: EffectivePlane, steer_rate: [f64; 2]) -> TireInput {
+    fn tire_input(
+        &self,
+        i: usize,
+        st: &ChassisState,
+        plane: EffectivePlane,
+        steer_rate: [f64; 2],
+    ) -> TireInput {
         let (steer, camber, _, _) = self.wheel_angles(st);
-        let kin = self.kin(i, st.travel[i]);
+        self.tire_input_with(
+            i,
+            st,
+            plane,
+            steer_rate,
+            steer[i],
+            camber[i],
+            &self.kin(i, st.travel[i]),
+        )
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn tire_input_with(
+        &self,
+        i: usize,
+        st: &ChassisState,
+        plane: EffectivePlane,
+        steer_rate: [f64; 2],
+        steer: f64,
+        camber: f64,
+        kin: &crate::suspension::CornerKinematics,
+    ) -> TireInput {
         let r_EB = st.q_EB.to_rotation_matrix();
-        let r_BC = Rot3::from_axis_angle(&Vec3::z_axis(), steer[i]) * Rot3::from_axis_angle(&Vec3::x_axis(), camber[i]);
+        let r_BC = Rot3::from_axis_angle(&Vec3::z_axis(), steer)
+            * Rot3::from_axis_angle(&Vec3::x_axis(), camber);
         let v_B = st.v_B + st.w_B.cross(&kin.r) + kin.dr_ds * st.travel_rate[i];
         let dsteer = if i < 2 { steer_rate[i] } else { 0.0 };
         let w_B = st.w_B + kin.drot_ds * st.travel_rate[i] + Vec3::z() * dsteer;
@@ -337,17 +454,41 @@ impl<T: Tire> Vehicle<T> {
     fn evaluate(&mut self, planes: &[EffectivePlane; 4], h: f64) -> Evaluation {
         let st = self.state;
         let p = &self.params;
-        let (steer, camber, rack, steer_rate) = self.wheel_angles(&st);
+        let kins: [crate::suspension::CornerKinematics; 4] =
+            std::array::from_fn(|i| self.kin(i, st.travel[i]));
+        let (steer, camber, rack, steer_rate) = self.wheel_angles_with(&st, &kins);
         let r_EB = st.q_EB.to_rotation_matrix();
         let r_BE = r_EB.inverse();
         let g_B = r_BE * Vec3::new(0.0, 0.0, -GRAVITY);
         let braking = self.controls.brake_pressure.iter().any(|&b| b > 1e4);
-        let (engine_speed, t_drive) = drive_torque(&p.driveline, self.gearbox.gear, self.controls.throttle, braking, 0.5 * (st.spin[0] + st.spin[1]));
-        let mut ev = Evaluation { steer, camber_rotation: camber, engine_speed, rack, ..Default::default() };
+        let (engine_speed, t_drive) = drive_torque(
+            &p.driveline,
+            self.gearbox.gear,
+            self.controls.throttle,
+            braking,
+            0.5 * (st.spin[0] + st.spin[1]),
+        );
+        let mut ev = Evaluation {
+            steer,
+            camber_rotation: camber,
+            engine_speed,
+            rack,
+            ..Default::default()
+        };
         let mut mass = SMatrix::<f64, 10, 10>::zeros();
         let mut rhs = SVector::<f64, 10>::zeros();
         let ms = p.mass.mass;
-        let inertia = SMatrix::<f64, 3, 3>::new(p.mass.ixx, 0.0, -p.mass.ixz, 0.0, p.mass.iyy, 0.0, -p.mass.ixz, 0.0, p.mass.izz);
+        let inertia = SMatrix::<f64, 3, 3>::new(
+            p.mass.ixx,
+            0.0,
+            -p.mass.ixz,
+            0.0,
+            p.mass.iyy,
+            0.0,
+            -p.mass.ixz,
+            0.0,
+            p.mass.izz,
+        );
         let wv = st.w_B.cross(&st.v_B);
         let mut force = ms * g_B;
         let mut moment = -st.w_B.cross(&(inertia * st.w_B));
@@ -357,25 +498,56 @@ impl<T: Tire> Vehicle<T> {
         let mut m_total = ms;
         let mut rot = inertia;
         let mut coupling = SMatrix::<f64, 3, 3>::zeros();
-        let (arb_f, arb_r) = (anti_roll_bar(&p.front, st.travel[0], st.travel[1]), anti_roll_bar(&p.rear, st.travel[2], st.travel[3]));
+        let (arb_f, arb_r) = (
+            anti_roll_bar(&p.front, st.travel[0], st.travel[1]),
+            anti_roll_bar(&p.rear, st.travel[2], st.travel[3]),
+        );
         let arb = [arb_f.0, arb_f.1, arb_r.0, arb_r.1];
         for i in 0..4 {
             let c = self.corners[i];
-            let kin = self.kin(i, st.travel[i]);
-            let input = self.tire_input(i, &st, planes[i], steer_rate);
+            let kin = kins[i];
+            let input =
+                self.tire_input_with(i, &st, planes[i], steer_rate, steer[i], camber[i], &kin);
             let (rate, out) = self.tire.evaluate(&self.tire_state[i], &input);
-            rate.pack(&mut self.scratch[..<T::State as OdeState>::LEN]);
+            self.tire_rate[i] = rate;
             let spin_axis = input.r_EC * Vec3::y();
             let t_tire = out.m_hub_E.dot(&spin_axis);
-            // Spin stiffness ∂T/∂ω by a one-sided difference (for the implicit spin update).
-            let d_omega = 1e-3 * st.spin[i].abs().max(1.0);
-            let perturbed = TireInput { omega_rim: st.spin[i] + d_omega, ..input };
-            let t_perturbed = self.tire.evaluate(&self.tire_state[i], &perturbed).1.m_hub_E.dot(&spin_axis);
-            let stiffness = ((t_perturbed - t_tire) / d_omega).min(0.0);
+            // Spin stiffness ∂T/∂ω by a one-sided difference (for the implicit spin update),
+            // refreshed every step while the tire is braked or slips (|κ| > 2 %), else
+            // every SPIN_STIFFNESS_REFRESH steps (it then changes only with speed and load).
+            let nonlinear = out.contact.kappa.abs() > 0.02 || st.brake_pressure[i] > 1e4;
+            if nonlinear || self.spin_stiffness_age[i] >= SPIN_STIFFNESS_REFRESH {
+                let d_omega = 1e-3 * st.spin[i].abs().max(1.0);
+                let perturbed = TireInput {
+                    omega_rim: st.spin[i] + d_omega,
+                    ..input
+                };
+                let t_perturbed = self
+                    .tire
+                    .evaluate(&self.tire_state[i], &perturbed)
+                    .1
+                    .m_hub_E
+                    .dot(&spin_axis);
+                self.spin_stiffness[i] = ((t_perturbed - t_tire) / d_omega).min(0.0);
+                self.spin_stiffness_age[i] = 0;
+            } else {
+                self.spin_stiffness_age[i] += 1;
+            }
+            let stiffness = self.spin_stiffness[i];
             let i_eff = c.spin_inertia - h * stiffness;
             let t_d = if i < 2 { t_drive } else { 0.0 };
-            let gain = if i < 2 { p.brakes.front_gain } else { p.brakes.rear_gain };
-            let t_b = brake_torque(gain * st.brake_pressure[i], t_tire + t_d, st.spin[i], i_eff, h);
+            let gain = if i < 2 {
+                p.brakes.front_gain
+            } else {
+                p.brakes.rear_gain
+            };
+            let t_b = brake_torque(
+                gain * st.brake_pressure[i],
+                t_tire + t_d,
+                st.spin[i],
+                i_eff,
+                h,
+            );
             ev.spin_accel[i] = (t_tire + t_d + t_b) / i_eff;
             ev.drive[i] = t_d;
             ev.brake[i] = t_b;
@@ -401,8 +573,10 @@ impl<T: Tire> Vehicle<T> {
             }
             mass[(6 + i, 6 + i)] = mi * e.dot(&e);
             let axle = p.axle(i);
-            let q_susp = elastic_force(axle, c.spring_preload, st.travel[i], st.travel_rate[i]) + arb[i];
-            rhs[6 + i] = (f_B + mi * g_B).dot(&e) + m_B.dot(&kin.drot_ds) + q_susp - mi * e.dot(&(wv + ci));
+            let q_susp =
+                elastic_force(axle, c.spring_preload, st.travel[i], st.travel_rate[i]) + arb[i];
+            rhs[6 + i] =
+                (f_B + mi * g_B).dot(&e) + m_B.dot(&kin.drot_ds) + q_susp - mi * e.dot(&(wv + ci));
         }
         force -= m_total * wv;
         for r in 0..3 {
@@ -430,15 +604,32 @@ impl<T: Tire> Vehicle<T> {
     ///
     /// After the step, [`Self::sample`] reports the evaluation made at the start of the
     /// step, at [`Self::sample_time`] (outputs y_n = g(x_n, u_n)).
-    pub fn step(&mut self, h: f64, controls: &Controls, planes: &[EffectivePlane; 4]) -> Result<(), VehicleError> {
+    pub fn step(
+        &mut self,
+        h: f64,
+        controls: &Controls,
+        planes: &[EffectivePlane; 4],
+    ) -> Result<(), VehicleError> {
         if !(h.is_finite() && h > 0.0) {
-            return Err(VehicleError::BadParameter { key: "step_s".into(), value: h, expected: "a finite step > 0".into() });
+            return Err(VehicleError::BadParameter {
+                key: "step_s".into(),
+                value: h,
+                expected: "a finite step > 0".into(),
+            });
         }
         let sw = controls.steering_wheel_angle;
-        self.steering_rate = if self.time > 0.0 { (sw - self.steering_wheel) / h } else { 0.0 };
+        self.steering_rate = if self.time > 0.0 {
+            (sw - self.steering_wheel) / h
+        } else {
+            0.0
+        };
         self.steering_wheel = if sw.is_finite() { sw } else { 0.0 };
         self.controls = *controls;
-        self.controls.throttle = if controls.throttle.is_finite() { controls.throttle.clamp(0.0, 1.0) } else { 0.0 };
+        self.controls.throttle = if controls.throttle.is_finite() {
+            controls.throttle.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         let ev = self.evaluate(planes, h);
         self.sample = ev;
         self.sample_state = self.state;
@@ -453,25 +644,33 @@ impl<T: Tire> Vehicle<T> {
             st.spin[i] += h * ev.spin_accel[i];
         }
         st.p_E += h * (st.q_EB * st.v_B);
-        st.q_EB = UnitQuaternion::new_normalize((st.q_EB * UnitQuaternion::from_scaled_axis(h * st.w_B)).into_inner());
+        st.q_EB = UnitQuaternion::new_normalize(
+            (st.q_EB * UnitQuaternion::from_scaled_axis(h * st.w_B)).into_inner(),
+        );
         let p = &self.params;
         for i in 0..4 {
-            let target = if controls.brake_pressure[i].is_finite() { controls.brake_pressure[i].clamp(0.0, p.brakes.max_pressure) } else { 0.0 };
+            let target = if controls.brake_pressure[i].is_finite() {
+                controls.brake_pressure[i].clamp(0.0, p.brakes.max_pressure)
+            } else {
+                0.0
+            };
             st.brake_pressure[i] = lag_update(st.brake_pressure[i], target, p.brakes.lag, h);
             let c = ev.tire[i].contact;
             let tau = p.axle(i).compliance.lag;
             let f = &mut st.compliance_force[i];
-            *f = Vec3::new(lag_update(f.x, c.fx, tau, h), lag_update(f.y, c.fy, tau, h), lag_update(f.z, c.mz, tau, h));
+            *f = Vec3::new(
+                lag_update(f.x, c.fx, tau, h),
+                lag_update(f.y, c.fy, tau, h),
+                lag_update(f.z, c.mz, tau, h),
+            );
         }
         // Tire states: explicit Euler with the rates of the same evaluation.
         let n = <T::State as OdeState>::LEN;
         if n > 0 {
             for i in 0..4 {
-                let input = self.tire_input(i, &self.sample_state, planes[i], [0.0; 2]);
-                let rate = self.tire.evaluate(&self.tire_state[i], &input).0;
                 let (x, dx) = self.scratch.split_at_mut(n);
                 self.tire_state[i].pack(x);
-                rate.pack(dx);
+                self.tire_rate[i].pack(dx);
                 for k in 0..n {
                     x[k] += h * dx[k];
                 }
@@ -481,11 +680,20 @@ impl<T: Tire> Vehicle<T> {
         self.time += h;
         let speed = self.measurements().speed;
         let braking = controls.brake_pressure.iter().any(|&b| b > 1e4);
-        self.gearbox.update(&self.params.driveline, self.time, speed, self.controls.throttle, braking);
+        self.gearbox.update(
+            &self.params.driveline,
+            self.time,
+            speed,
+            self.controls.throttle,
+            braking,
+        );
         for i in 0..4 {
             let off = ev.tire[i].contact.fz <= 0.0;
             if off && !self.lifted[i] {
-                self.warnings.push(format!("wheel {} left the ground at t = {:.3} s", WHEELS[i], self.sample_time));
+                self.warnings.push(format!(
+                    "wheel {} left the ground at t = {:.3} s",
+                    WHEELS[i], self.sample_time
+                ));
             }
             self.lifted[i] = off;
         }
@@ -502,13 +710,26 @@ impl<T: Tire> Vehicle<T> {
 
     fn check_finite(&self) -> Result<(), VehicleError> {
         let st = &self.state;
-        let ok = st.p_E.iter().chain(st.v_B.iter()).chain(st.w_B.iter()).all(|v| v.is_finite())
+        let ok = st
+            .p_E
+            .iter()
+            .chain(st.v_B.iter())
+            .chain(st.w_B.iter())
+            .all(|v| v.is_finite())
             && st.q_EB.coords.iter().all(|v| v.is_finite())
-            && st.travel.iter().chain(&st.travel_rate).chain(&st.spin).all(|v| v.is_finite());
+            && st
+                .travel
+                .iter()
+                .chain(&st.travel_rate)
+                .chain(&st.spin)
+                .all(|v| v.is_finite());
         if ok {
             Ok(())
         } else {
-            Err(VehicleError::NonFinite { time_s: self.time, what: "chassis state".into() })
+            Err(VehicleError::NonFinite {
+                time_s: self.time,
+                what: "chassis state".into(),
+            })
         }
     }
 
@@ -523,7 +744,10 @@ impl<T: Tire> Vehicle<T> {
 
     /// Vertical acceleration in E [m/s²], pitch acceleration [rad/s²] and travel
     /// accelerations [m/s²] at the current state (for the ride linearisation).
-    pub(crate) fn ride_accelerations(&mut self, planes: &[EffectivePlane; 4]) -> (f64, f64, [f64; 4]) {
+    pub(crate) fn ride_accelerations(
+        &mut self,
+        planes: &[EffectivePlane; 4],
+    ) -> (f64, f64, [f64; 4]) {
         let ev = self.evaluate(planes, 1e-3);
         let a_E = self.state.q_EB * (ev.body_accel + self.state.w_B.cross(&self.state.v_B));
         (a_E.z, ev.body_ang_accel.y, ev.travel_accel)
@@ -598,7 +822,8 @@ impl<T: Tire> Vehicle<T> {
         let st = &self.state;
         let (_, _, yaw_wrapped) = st.q_EB.euler_angles();
         let v_E = st.q_EB * st.v_B;
-        let a_E = st.q_EB * (self.sample.body_accel + self.sample_state.w_B.cross(&self.sample_state.v_B));
+        let a_E = st.q_EB
+            * (self.sample.body_accel + self.sample_state.w_B.cross(&self.sample_state.v_B));
         let (c, s) = (yaw_wrapped.cos(), yaw_wrapped.sin());
         Measurements {
             time: self.time,
@@ -616,22 +841,45 @@ impl<T: Tire> Vehicle<T> {
     /// Recorded channels (name, unit), in the order of [`Self::sample`].
     pub fn channels(&self) -> Vec<Channel> {
         let mut ch: Vec<Channel> = [
-            ("x", "m"), ("y", "m"), ("z", "m"),
-            ("vx", "m/s"), ("vy", "m/s"), ("vz", "m/s"),
-            ("ax", "m/s^2"), ("ay", "m/s^2"), ("az", "m/s^2"),
-            ("roll", "rad"), ("pitch", "rad"), ("yaw", "rad"),
-            ("roll_rate", "rad/s"), ("pitch_rate", "rad/s"), ("yaw_rate", "rad/s"),
-            ("steering_wheel_angle", "rad"), ("rack_travel", "m"),
-            ("throttle", "-"), ("gear", "-"), ("engine_speed", "rad/s"),
+            ("x", "m"),
+            ("y", "m"),
+            ("z", "m"),
+            ("vx", "m/s"),
+            ("vy", "m/s"),
+            ("vz", "m/s"),
+            ("ax", "m/s^2"),
+            ("ay", "m/s^2"),
+            ("az", "m/s^2"),
+            ("roll", "rad"),
+            ("pitch", "rad"),
+            ("yaw", "rad"),
+            ("roll_rate", "rad/s"),
+            ("pitch_rate", "rad/s"),
+            ("yaw_rate", "rad/s"),
+            ("steering_wheel_angle", "rad"),
+            ("rack_travel", "m"),
+            ("throttle", "-"),
+            ("gear", "-"),
+            ("engine_speed", "rad/s"),
         ]
         .iter()
         .map(|&(n, u)| Channel::new(n, u))
         .collect();
         let per_wheel: [(&str, &'static str); 14] = [
-            ("road_wheel_angle", "rad"), ("camber_rotation", "rad"),
-            ("fx", "N"), ("fy", "N"), ("fz", "N"), ("mx", "N m"), ("my", "N m"), ("mz", "N m"),
-            ("slip_ratio", "-"), ("slip_angle", "rad"), ("wheel_speed", "rad/s"),
-            ("brake_pressure", "Pa"), ("brake_torque", "N m"), ("travel", "m"),
+            ("road_wheel_angle", "rad"),
+            ("camber_rotation", "rad"),
+            ("fx", "N"),
+            ("fy", "N"),
+            ("fz", "N"),
+            ("mx", "N m"),
+            ("my", "N m"),
+            ("mz", "N m"),
+            ("slip_ratio", "-"),
+            ("slip_angle", "rad"),
+            ("wheel_speed", "rad/s"),
+            ("brake_pressure", "Pa"),
+            ("brake_torque", "N m"),
+            ("travel", "m"),
         ];
         for (name, unit) in per_wheel {
             for w in WHEELS {
@@ -657,19 +905,39 @@ impl<T: Tire> Vehicle<T> {
             out[k] = v;
             k += 1;
         };
-        for v in [st.p_E.x, st.p_E.y, st.p_E.z, vh[0], vh[1], vh[2], ah[0], ah[1], ah[2], roll, pitch] {
+        for v in [
+            st.p_E.x, st.p_E.y, st.p_E.z, vh[0], vh[1], vh[2], ah[0], ah[1], ah[2], roll, pitch,
+        ] {
             put(v);
         }
         put(yaw + std::f64::consts::TAU * self.yaw_turns);
-        for v in [st.w_B.x, st.w_B.y, st.w_B.z, self.steering_wheel, ev.rack, self.controls.throttle, (self.gearbox.gear + 1) as f64, ev.engine_speed] {
+        for v in [
+            st.w_B.x,
+            st.w_B.y,
+            st.w_B.z,
+            self.steering_wheel,
+            ev.rack,
+            self.controls.throttle,
+            (self.gearbox.gear + 1) as f64,
+            ev.engine_speed,
+        ] {
             put(v);
         }
         let per_wheel: [&dyn Fn(usize) -> f64; 14] = [
-            &|i| ev.steer[i], &|i| ev.camber_rotation[i],
-            &|i| ev.tire[i].contact.fx, &|i| ev.tire[i].contact.fy, &|i| ev.tire[i].contact.fz,
-            &|i| ev.tire[i].contact.mx, &|i| ev.tire[i].contact.my, &|i| ev.tire[i].contact.mz,
-            &|i| ev.tire[i].contact.kappa, &|i| ev.tire[i].contact.alpha, &|i| st.spin[i],
-            &|i| st.brake_pressure[i], &|i| ev.brake[i], &|i| st.travel[i],
+            &|i| ev.steer[i],
+            &|i| ev.camber_rotation[i],
+            &|i| ev.tire[i].contact.fx,
+            &|i| ev.tire[i].contact.fy,
+            &|i| ev.tire[i].contact.fz,
+            &|i| ev.tire[i].contact.mx,
+            &|i| ev.tire[i].contact.my,
+            &|i| ev.tire[i].contact.mz,
+            &|i| ev.tire[i].contact.kappa,
+            &|i| ev.tire[i].contact.alpha,
+            &|i| st.spin[i],
+            &|i| st.brake_pressure[i],
+            &|i| ev.brake[i],
+            &|i| st.travel[i],
         ];
         for f in per_wheel {
             for i in 0..4 {

@@ -35,7 +35,12 @@ fn brake_to_rest<T: Tire>(mut v: Vehicle<T>) -> Stop {
         }
         if meas.speed < 0.02 {
             let (x0, v0) = lock.expect("wheels locked");
-            return Stop { lock_speed: v0, lock_to_rest: meas.position[0] - x0, max_decel_total: max_decel, max_friction_used: max_used };
+            return Stop {
+                lock_speed: v0,
+                lock_to_rest: meas.position[0] - x0,
+                max_decel_total: max_decel,
+                max_friction_used: max_used,
+            };
         }
     }
     panic!("did not stop");
@@ -45,8 +50,15 @@ fn brake_to_rest<T: Tire>(mut v: Vehicle<T>) -> Stop {
 fn locked_mu<T: Tire>(v: &Vehicle<T>) -> f64 {
     let (mut fx, mut fz) = (0.0, 0.0);
     for input in v.tire_inputs(&flat()) {
-        let locked = TireInput { omega_rim: 0.0, ..input };
-        let out = v.tire().evaluate(&v.tire().initial_state(&locked), &locked).1.contact;
+        let locked = TireInput {
+            omega_rim: 0.0,
+            ..input
+        };
+        let out = v
+            .tire()
+            .evaluate(&v.tire().initial_state(&locked), &locked)
+            .1
+            .contact;
         fx += out.fx;
         fz += out.fz;
     }
@@ -61,12 +73,19 @@ fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_simple_tire() 
     let theory = s.lock_speed * s.lock_speed / (2.0 * mu * GRAVITY);
     println!(
         "simple tire: {:.3} m vs {:.3} m, max decel {:.3} g, max friction used {:.4}",
-        s.lock_to_rest, theory, s.max_decel_total / GRAVITY, s.max_friction_used
+        s.lock_to_rest,
+        theory,
+        s.max_decel_total / GRAVITY,
+        s.max_friction_used
     );
     assert!((s.lock_to_rest / theory - 1.0).abs() < 0.03);
     // The tire's friction is exactly mu: the braking force never exceeds mu times the
     // instantaneous load (the load itself overshoots the weight while the body dives).
-    assert!(s.max_friction_used <= mu * (1.0 + 1e-9), "friction used {}", s.max_friction_used);
+    assert!(
+        s.max_friction_used <= mu * (1.0 + 1e-9),
+        "friction used {}",
+        s.max_friction_used
+    );
 }
 
 #[test]
@@ -79,8 +98,16 @@ fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_mf_tire() {
         let mut best: f64 = 0.0;
         for k in 1..200 {
             let omega = input.omega_rim * (1.0 - k as f64 * 0.005);
-            let inp = TireInput { omega_rim: omega, p_EC_E: input.p_EC_E + ringtire_core::Vec3::z() * 0.004, ..input };
-            let c = v.tire().evaluate(&v.tire().initial_state(&inp), &inp).1.contact;
+            let inp = TireInput {
+                omega_rim: omega,
+                p_EC_E: input.p_EC_E + ringtire_core::Vec3::z() * 0.004,
+                ..input
+            };
+            let c = v
+                .tire()
+                .evaluate(&v.tire().initial_state(&inp), &inp)
+                .1
+                .contact;
             best = best.max(-c.fx / c.fz);
         }
         best
@@ -89,10 +116,17 @@ fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_mf_tire() {
     let theory = s.lock_speed * s.lock_speed / (2.0 * mu * GRAVITY);
     println!(
         "MF tire: mu_lock {mu:.4}, peak {peak:.3}; {:.3} m vs {:.3} m; max decel {:.3} g, max friction used {:.4}",
-        s.lock_to_rest, theory, s.max_decel_total / GRAVITY, s.max_friction_used
+        s.lock_to_rest,
+        theory,
+        s.max_decel_total / GRAVITY,
+        s.max_friction_used
     );
     assert!((s.lock_to_rest / theory - 1.0).abs() < 0.03);
-    assert!(s.max_friction_used <= peak, "friction used {} above the peak {peak}", s.max_friction_used);
+    assert!(
+        s.max_friction_used <= peak,
+        "friction used {} above the peak {peak}",
+        s.max_friction_used
+    );
 }
 
 #[test]
@@ -110,7 +144,11 @@ fn a_braked_wheel_stops_and_stays_at_rest_without_chatter() {
         if let Some(k0) = stopped_at {
             // Spin exactly held from the stop on; the body may pitch back once (its CG
             // swings over the wheels) but the car does not creep.
-            assert!(m.wheel_spin.iter().all(|w| w.abs() < 1e-9), "spin {:?}", m.wheel_spin);
+            assert!(
+                m.wheel_spin.iter().all(|w| w.abs() < 1e-9),
+                "spin {:?}",
+                m.wheel_spin
+            );
             if k == k0 + 1000 {
                 rest_x = Some(m.position[0]);
             }
@@ -118,6 +156,10 @@ fn a_braked_wheel_stops_and_stays_at_rest_without_chatter() {
     }
     let m = v.measurements();
     let x0 = rest_x.expect("stopped early enough");
-    assert!((m.position[0] - x0).abs() < 1e-3, "creep {} m in 6 s", m.position[0] - x0);
+    assert!(
+        (m.position[0] - x0).abs() < 1e-3,
+        "creep {} m in 6 s",
+        m.position[0] - x0
+    );
     assert!(m.speed.abs() < 1e-4, "residual speed {}", m.speed);
 }

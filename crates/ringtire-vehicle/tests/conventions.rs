@@ -20,13 +20,20 @@ fn wheel_order_is_fl_fr_rl_rr() {
 #[test]
 fn left_steer_gives_positive_yaw_rate() {
     let mut v = vehicle_at(SimpleTire::default(), 60.0 / 3.6);
-    let controls = Controls { steering_wheel_angle: 30f64.to_radians(), ..Default::default() };
+    let controls = Controls {
+        steering_wheel_angle: 30f64.to_radians(),
+        ..Default::default()
+    };
     for _ in 0..1000 {
         v.step(0.002, &controls, &flat()).unwrap();
     }
     let m = v.measurements();
     assert!(m.yaw_rate > 0.05, "yaw rate {}", m.yaw_rate);
-    assert!(m.lateral_acceleration > 0.5, "ay {}", m.lateral_acceleration);
+    assert!(
+        m.lateral_acceleration > 0.5,
+        "ay {}",
+        m.lateral_acceleration
+    );
     assert!(m.position[1] > 0.5, "y {}", m.position[1]);
     // Outer (right) wheels carry more load; the body rolls to the right (roll > 0, ISO 8855).
     let mut s = vec![0.0; v.channels().len()];
@@ -35,6 +42,9 @@ fn left_steer_gives_positive_yaw_rate() {
     assert!(s[channel(&v, "fz_rr")] > s[channel(&v, "fz_rl")] + 200.0);
     assert!(s[channel(&v, "roll")] > 0.0);
     // Left steer: both front road-wheel angles positive, inner (left) larger (Ackermann).
-    let (l, r) = (s[channel(&v, "road_wheel_angle_fl")], s[channel(&v, "road_wheel_angle_fr")]);
+    let (l, r) = (
+        s[channel(&v, "road_wheel_angle_fl")],
+        s[channel(&v, "road_wheel_angle_fr")],
+    );
     assert!(l > 0.0 && r > 0.0, "road-wheel angles {l} {r}");
 }

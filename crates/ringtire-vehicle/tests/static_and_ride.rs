@@ -14,21 +14,39 @@ fn loads_after_settling<T: Tire>(mut v: Vehicle<T>) -> ([f64; 4], f64, f64) {
     let fz: [f64; 4] = std::array::from_fn(|i| v.tire_outputs()[i].contact.fz);
     let fy: Vec<f64> = v.tire_outputs().iter().map(|o| o.contact.fy).collect();
     println!("lateral forces at rest {fy:.1?} N");
-    (fz, v.total_mass() * GRAVITY, 1.0 - v.total_cg_to_front_axle() / v.params().mass.wheelbase)
+    (
+        fz,
+        v.total_mass() * GRAVITY,
+        1.0 - v.total_cg_to_front_axle() / v.params().mass.wheelbase,
+    )
 }
 
 #[test]
 fn static_wheel_loads_sum_to_the_weight_and_split_by_the_cg() {
-    for (name, (fz, weight, front_share)) in [("simple", loads_after_settling(vehicle_at(SimpleTire::default(), 0.0))), ("mf", loads_after_settling(vehicle_at(mf_tire(), 0.0)))] {
+    for (name, (fz, weight, front_share)) in [
+        (
+            "simple",
+            loads_after_settling(vehicle_at(SimpleTire::default(), 0.0)),
+        ),
+        ("mf", loads_after_settling(vehicle_at(mf_tire(), 0.0))),
+    ] {
         let total: f64 = fz.iter().sum();
         let front = (fz[0] + fz[1]) / total;
-        println!("{name}: loads {fz:.1?} N, sum {total:.1} N vs weight {weight:.1} N; front {front:.5} vs {front_share:.5}");
+        println!(
+            "{name}: loads {fz:.1?} N, sum {total:.1} N vs weight {weight:.1} N; front {front:.5} vs {front_share:.5}"
+        );
         assert!((total / weight - 1.0).abs() < 0.005, "{name}: sum of loads");
-        assert!((front / front_share - 1.0).abs() < 0.005, "{name}: front share");
+        assert!(
+            (front / front_share - 1.0).abs() < 0.005,
+            "{name}: front share"
+        );
         if name == "simple" {
             // A symmetric tire gives symmetric loads. (The MF's overturning-moment offset
             // QSX1·R0·Fz acts on all four wheels alike and rolls the body slightly.)
-            assert!((fz[0] / fz[1] - 1.0).abs() < 1e-6 && (fz[2] / fz[3] - 1.0).abs() < 1e-6, "{name}: left/right");
+            assert!(
+                (fz[0] / fz[1] - 1.0).abs() < 1e-6 && (fz[2] / fz[3] - 1.0).abs() < 1e-6,
+                "{name}: left/right"
+            );
         }
     }
 }
@@ -41,14 +59,22 @@ fn analytic(v: &Vehicle<ringtire_tire::MfSteady>) -> ([f64; 2], [f64; 2]) {
     let kt = |i: usize| {
         let dz = 1e-4;
         let e = |inp: TireInput| v.tire().evaluate(&(), &inp).1.contact.fz;
-        let shift = |d: f64| TireInput { p_EC_E: inputs[i].p_EC_E + ringtire_core::Vec3::z() * d, ..inputs[i] };
+        let shift = |d: f64| TireInput {
+            p_EC_E: inputs[i].p_EC_E + ringtire_core::Vec3::z() * d,
+            ..inputs[i]
+        };
         (e(shift(-dz)) - e(shift(dz))) / (2.0 * dz)
     };
-    let preload = |i: usize, load: f64| ringtire_vehicle::suspension::spring_preload(p.axle(i), load).unwrap();
+    let preload = |i: usize, load: f64| {
+        ringtire_vehicle::suspension::spring_preload(p.axle(i), load).unwrap()
+    };
     let ms = p.mass.mass;
     let a = p.mass.cg_to_front_axle;
     let b = p.mass.wheelbase - a;
-    let corner = [0.5 * ms * GRAVITY * b / p.mass.wheelbase, 0.5 * ms * GRAVITY * a / p.mass.wheelbase];
+    let corner = [
+        0.5 * ms * GRAVITY * b / p.mass.wheelbase,
+        0.5 * ms * GRAVITY * a / p.mass.wheelbase,
+    ];
     let wheel_rate = |i: usize, load: f64| {
         let ax = p.axle(i);
         ax.spring_ratio * ax.spring_ratio * ax.spring.eval(preload(i, load)).1
@@ -69,7 +95,10 @@ fn analytic(v: &Vehicle<ringtire_tire::MfSteady>) -> ([f64; 2], [f64; 2]) {
     let rim = v.tire().rim_share().mass;
     let mf = p.front.unsprung_mass + rim;
     let mr = p.rear.unsprung_mass + rim;
-    ([hz(tr / 2.0 - disc), hz(tr / 2.0 + disc)], [hz((ktf + kwf) / mf), hz((ktr + kwr) / mr)])
+    (
+        [hz(tr / 2.0 - disc), hz(tr / 2.0 + disc)],
+        [hz((ktf + kwf) / mf), hz((ktr + kwr) / mr)],
+    )
 }
 
 #[test]
@@ -78,14 +107,32 @@ fn ride_modes_match_the_two_dof_and_quarter_car_frequencies() {
     let (body, hop) = analytic(&v);
     let modes = ride_modes(&v, &flat());
     println!("modes {modes:?}; analytic body {body:.3?} Hz, hop {hop:.3?} Hz");
-    let find = |name: &str| modes.iter().find(|m| m.name == name).unwrap_or_else(|| panic!("no {name} mode")).frequency_hz;
+    let find = |name: &str| {
+        modes
+            .iter()
+            .find(|m| m.name == name)
+            .unwrap_or_else(|| panic!("no {name} mode"))
+            .frequency_hz
+    };
     let (bounce, pitch) = (find("bounce"), find("pitch"));
     let (lo, hi) = (bounce.min(pitch), bounce.max(pitch));
     // The 2-DOF model neglects the unsprung masses' share of the motion: 3 %.
-    assert!((lo / body[0] - 1.0).abs() < 0.03 && (hi / body[1] - 1.0).abs() < 0.03, "body modes");
-    assert!((find("front_wheel_hop") / hop[0] - 1.0).abs() < 0.03, "front hop");
-    assert!((find("rear_wheel_hop") / hop[1] - 1.0).abs() < 0.03, "rear hop");
+    assert!(
+        (lo / body[0] - 1.0).abs() < 0.03 && (hi / body[1] - 1.0).abs() < 0.03,
+        "body modes"
+    );
+    assert!(
+        (find("front_wheel_hop") / hop[0] - 1.0).abs() < 0.03,
+        "front hop"
+    );
+    assert!(
+        (find("rear_wheel_hop") / hop[1] - 1.0).abs() < 0.03,
+        "rear hop"
+    );
     // Design targets of the parameter set (vehicle.md §5): 1-1.5 Hz body, 10-15 Hz hop.
     assert!(lo > 1.0 && lo < 1.5, "bounce band");
-    assert!(find("front_wheel_hop") > 10.0 && find("rear_wheel_hop") < 16.0, "hop band");
+    assert!(
+        find("front_wheel_hop") > 10.0 && find("rear_wheel_hop") < 16.0,
+        "hop band"
+    );
 }

@@ -32,7 +32,12 @@ pub fn run_circle<T: Tire>(mut v: Vehicle<T>, duration: f64) -> CircleRun {
     let ratio = overall_ratio(&v.params().steering);
     let (i_sw, i_roll) = (channel(&v, "steering_wheel_angle"), channel(&v, "roll"));
     let mut s = vec![0.0; v.channels().len()];
-    let mut run = CircleRun { ay: vec![], steer: vec![], roll: vec![], radius_error: 0.0 };
+    let mut run = CircleRun {
+        ay: vec![],
+        steer: vec![],
+        roll: vec![],
+        radius_error: 0.0,
+    };
     let h = 0.002;
     let steps = (duration / h) as usize;
     let centre = [0.0, 40.0];
@@ -84,15 +89,33 @@ fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() 
     let per_g = GRAVITY.to_degrees();
     println!(
         "understeer sim {:.3} linear {:.3} (tire only {:.3}) deg/g; roll sim {:.3} linear {:.3} deg/g; path term {:.3} m; radius error {:.3} m",
-        k_sim * per_g, lin.understeer * per_g, lin.tire_only * per_g, roll_sim * per_g, lin.roll * per_g, lin.path_term, run.radius_error
+        k_sim * per_g,
+        lin.understeer * per_g,
+        lin.tire_only * per_g,
+        roll_sim * per_g,
+        lin.roll * per_g,
+        lin.path_term,
+        run.radius_error
     );
-    assert!((k_sim / lin.understeer - 1.0).abs() < 0.10, "understeer gradient");
+    assert!(
+        (k_sim / lin.understeer - 1.0).abs() < 0.10,
+        "understeer gradient"
+    );
     assert!((roll_sim / lin.roll - 1.0).abs() < 0.10, "roll gradient");
-    assert!((lin.path_term / 2.6 - 1.0).abs() < 0.02, "path term ≈ wheelbase");
-    assert!(run.radius_error < 0.5, "radius held within 0.5 m up to 0.6 g");
+    assert!(
+        (lin.path_term / 2.6 - 1.0).abs() < 0.02,
+        "path term ≈ wheelbase"
+    );
+    assert!(
+        run.radius_error < 0.5,
+        "radius held within 0.5 m up to 0.6 g"
+    );
     let ay_max = run.ay.iter().cloned().fold(0.0, f64::max) / GRAVITY;
     println!("max ay {ay_max:.3} g, mu {mu}");
-    assert!(ay_max > 0.85 * mu && ay_max < 1.01 * mu, "lateral limit {ay_max} g vs mu {mu}");
+    assert!(
+        ay_max > 0.85 * mu && ay_max < 1.01 * mu,
+        "lateral limit {ay_max} g vs mu {mu}"
+    );
 }
 
 /// Peak lateral friction Fy/Fz of the tire at each static wheel load (slip-angle sweep),
@@ -104,8 +127,15 @@ fn lateral_mu<T: Tire>(v: &Vehicle<T>) -> f64 {
         for k in 1..150 {
             let a = (k as f64 * 0.1).to_radians();
             let r = ringtire_core::Rot3::from_axis_angle(&ringtire_core::Vec3::z_axis(), a);
-            let inp = ringtire_tire::TireInput { r_EC: r * input.r_EC, ..input };
-            let c = v.tire().evaluate(&v.tire().initial_state(&inp), &inp).1.contact;
+            let inp = ringtire_tire::TireInput {
+                r_EC: r * input.r_EC,
+                ..input
+            };
+            let c = v
+                .tire()
+                .evaluate(&v.tire().initial_state(&inp), &inp)
+                .1
+                .contact;
             if c.fy.abs() > best.0 {
                 best = (c.fy.abs(), c.fz);
             }
@@ -128,10 +158,27 @@ fn mf_vehicle_understeer_and_roll_gradients_match_linear_theory_and_ay_saturates
     let ay_max = run.ay.iter().cloned().fold(0.0, f64::max) / GRAVITY;
     println!(
         "MF: understeer sim {:.3} linear {:.3} (tire only {:.3}) deg/g; roll sim {:.3} linear {:.3} deg/g; path term {:.3} m; radius error {:.3} m; ay max {:.3} g, mu_y {:.3}",
-        k_sim * per_g, lin.understeer * per_g, lin.tire_only * per_g, roll_sim * per_g, lin.roll * per_g, lin.path_term, run.radius_error, ay_max, mu
+        k_sim * per_g,
+        lin.understeer * per_g,
+        lin.tire_only * per_g,
+        roll_sim * per_g,
+        lin.roll * per_g,
+        lin.path_term,
+        run.radius_error,
+        ay_max,
+        mu
     );
-    assert!((k_sim / lin.understeer - 1.0).abs() < 0.10, "understeer gradient");
+    assert!(
+        (k_sim / lin.understeer - 1.0).abs() < 0.10,
+        "understeer gradient"
+    );
     assert!((roll_sim / lin.roll - 1.0).abs() < 0.10, "roll gradient");
-    assert!(run.radius_error < 0.5, "radius held within 0.5 m up to 0.6 g");
-    assert!(ay_max > 0.85 * mu && ay_max < 1.01 * mu, "lateral limit {ay_max} g vs mu {mu}");
+    assert!(
+        run.radius_error < 0.5,
+        "radius held within 0.5 m up to 0.6 g"
+    );
+    assert!(
+        ay_max > 0.85 * mu && ay_max < 1.01 * mu,
+        "lateral limit {ay_max} g vs mu {mu}"
+    );
 }

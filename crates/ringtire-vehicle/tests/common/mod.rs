@@ -22,7 +22,16 @@ pub struct SimpleTire {
 
 impl Default for SimpleTire {
     fn default() -> Self {
-        Self { r0: 0.3135, kz: 209_650.0, cz: 300.0, mu: 0.9, kx_per_fz: 21.0, ky_per_fz: 14.0, trail: 0.025, rolling_resistance: 0.007 }
+        Self {
+            r0: 0.3135,
+            kz: 209_650.0,
+            cz: 300.0,
+            mu: 0.9,
+            kx_per_fz: 21.0,
+            ky_per_fz: 14.0,
+            trail: 0.025,
+            rolling_resistance: 0.007,
+        }
     }
 }
 
@@ -46,9 +55,16 @@ impl Tire for SimpleTire {
         let kappa = -(vx - input.omega_rim * re) / vref;
         let tan_alpha = vy / vref;
         let mu = self.mu * input.plane.friction;
-        let (fx0, fy0) = (self.kx_per_fz * fz * kappa, -self.ky_per_fz * fz * tan_alpha);
+        let (fx0, fy0) = (
+            self.kx_per_fz * fz * kappa,
+            -self.ky_per_fz * fz * tan_alpha,
+        );
         let f0 = fx0.hypot(fy0);
-        let scale = if f0 > 1e-9 && fz > 0.0 { mu * fz * (f0 / (mu * fz)).tanh() / f0 } else { 1.0 };
+        let scale = if f0 > 1e-9 && fz > 0.0 {
+            mu * fz * (f0 / (mu * fz)).tanh() / f0
+        } else {
+            1.0
+        };
         let (fx, fy) = (fx0 * scale, fy0 * scale);
         let mz = -self.trail * fy;
         let my = -self.rolling_resistance * fz * re * (vx / 0.5).tanh();
@@ -57,19 +73,41 @@ impl Tire for SimpleTire {
         let out = TireOutput {
             f_hub_E: f,
             m_hub_E: m,
-            contact: ContactOutput { fx, fy, fz, mx: 0.0, my, mz, kappa, alpha: tan_alpha.atan(), gamma: 0.0, vx, a: 0.08, b: 0.08, re, rl: d },
+            contact: ContactOutput {
+                fx,
+                fy,
+                fz,
+                mx: 0.0,
+                my,
+                mz,
+                kappa,
+                alpha: tan_alpha.atan(),
+                gamma: 0.0,
+                vx,
+                a: 0.08,
+                b: 0.08,
+                re,
+                rl: d,
+            },
             ..Default::default()
         };
         ((), out)
     }
 
     fn rim_share(&self) -> MassProperties {
-        MassProperties { mass: 9.3, i_diametral: 0.4, i_polar: 0.736 }
+        MassProperties {
+            mass: 9.3,
+            i_diametral: 0.4,
+            i_polar: 0.736,
+        }
     }
 }
 
 pub fn default_file() -> VehicleFile {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/vehicles/b_class_hatchback.toml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/vehicles/b_class_hatchback.toml"
+    );
     VehicleFile::read(std::path::Path::new(path)).expect("default vehicle file")
 }
 
@@ -79,16 +117,33 @@ pub fn flat() -> [EffectivePlane; 4] {
 
 pub fn vehicle_at<T: Tire>(tire: T, speed: f64) -> Vehicle<T> {
     let params = default_file().to_params().unwrap();
-    Vehicle::new(params, tire, InitialConditions { speed, ..Default::default() }, &flat()).unwrap()
+    Vehicle::new(
+        params,
+        tire,
+        InitialConditions {
+            speed,
+            ..Default::default()
+        },
+        &flat(),
+    )
+    .unwrap()
 }
 
 /// Index of a channel by name.
 pub fn channel<T: Tire>(v: &Vehicle<T>, name: &str) -> usize {
-    v.channels().iter().position(|c| c.name == name).unwrap_or_else(|| panic!("no channel {name}"))
+    v.channels()
+        .iter()
+        .position(|c| c.name == name)
+        .unwrap_or_else(|| panic!("no channel {name}"))
 }
 
 /// The steady-state Magic Formula tire of the TNO 205/60R15 property file.
 pub fn mf_tire() -> ringtire_tire::MfSteady {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/tir/TNO_car205_60R15.tir");
-    ringtire_tire::MfSteady::new(ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).expect("TNO .tir"))
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/tir/TNO_car205_60R15.tir"
+    );
+    ringtire_tire::MfSteady::new(
+        ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).expect("TNO .tir"),
+    )
 }
