@@ -11,7 +11,7 @@ use std::time::Instant;
 const TIR: &str = include_str!("../../../../data/tir/TNO_car205_60R15.tir");
 
 /// Integration step [s], as in `scenarios/oblique_cleat_39kph.toml`.
-pub const STEP_S: f64 = 2.5e-4;
+pub const STEP_S: f64 = 5e-4;
 
 /// Simulated time of one run [s]: settle, cross the cleat at 1 m, ring out.
 const RUN_S: f64 = 0.6;
@@ -42,7 +42,7 @@ pub fn seed_oblique_cleat() -> Obstacle {
 
 /// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of
 /// the rig with the rigid-ring TNO 205/60R15 over the oblique cleat with 10 × 10 cams,
-/// step 0.25 ms, axle held at the height of 4000 N hub load, repeated for about 1.5 s.
+/// step 0.5 ms, axle held at the height of 4000 N hub load, repeated for about 1.5 s.
 pub fn rig_oblique_cleat_rtf() -> f64 {
     let mf = ringtire_mf::MagicFormula::from_tir_str(TIR, "TNO_car205_60R15.tir")
         .expect("embedded .tir parses");
