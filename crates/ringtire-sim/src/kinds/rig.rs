@@ -96,9 +96,10 @@ impl<T: Tire> Experiment for RigExperiment<T> {
         self.rig.sample(&mut out[..n]);
         let nz = self.plane.n_R_E;
         out[n] = self.plane.p_ER_E.z;
-        // Slopes of the plane: βy rises forward (−n_x/n_z), βx rises to the left (n_y/n_z).
+        // Slopes of the plane z = tan βy·x + tan βx·y, normal ∝ (−tan βy, −tan βx, 1):
+        // βy rises forward (−n_x/n_z), βx rises to the left (−n_y/n_z).
         out[n + 1] = (-nz.x / nz.z).atan();
-        out[n + 2] = (nz.y / nz.z).atan();
+        out[n + 2] = (-nz.y / nz.z).atan();
     }
 
     fn non_finite_state(&self) -> Option<String> {
