@@ -26,7 +26,11 @@ impl ContactGeometry {
         let sin_g = e_yc.dot(n).clamp(-1.0, 1.0);
         let cos_g = (1.0 - sin_g * sin_g).sqrt();
         let x_raw = e_yc.cross(n);
-        let x_w = if cos_g > 1e-9 { x_raw / cos_g } else { Vec3::x() };
+        let x_w = if cos_g > 1e-9 {
+            x_raw / cos_g
+        } else {
+            Vec3::x()
+        };
         let y_w = n.cross(&x_w);
         let r_dir = if cos_g > 1e-9 {
             (e_yc * sin_g - n) / cos_g
@@ -43,4 +47,3 @@ impl ContactGeometry {
         }
     }
 }
-

@@ -7,10 +7,10 @@ use faer::Mat;
 use ringtire_core::{OdeState, Vec3};
 use serde::Serialize;
 
+use crate::TireError;
 use crate::rig::{Rig, RigConfig, Schedule};
 use crate::ring::{RigidRing, RingState};
 use crate::tire::{EffectivePlane, Tire, TireInput};
-use crate::TireError;
 
 /// One eigenmode of the linearised tyre.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -76,7 +76,11 @@ impl Motion {
         if total <= 0.0 || best < 0.3 * total {
             "other"
         } else if name == "rotation" {
-            if self.in_phase { "in_phase_rotation" } else { "anti_phase_rotation" }
+            if self.in_phase {
+                "in_phase_rotation"
+            } else {
+                "anti_phase_rotation"
+            }
         } else {
             name
         }
@@ -85,7 +89,10 @@ impl Motion {
 
 /// Modes of a linear system `jac`, named by `motion(eigenvector)`; only oscillatory modes
 /// (Im λ > 0 and above 1 Hz) are returned, sorted by frequency.
-fn modes_of(jac: &Mat<f64>, motion: impl Fn(&dyn Fn(usize) -> (f64, f64)) -> Motion) -> Result<Vec<Mode>, TireError> {
+fn modes_of(
+    jac: &Mat<f64>,
+    motion: impl Fn(&dyn Fn(usize) -> (f64, f64)) -> Motion,
+) -> Result<Vec<Mode>, TireError> {
     let evd = jac.eigen().map_err(|e| TireError::Config {
         key: "modes".into(),
         message: format!("eigen-decomposition failed: {e:?}"),
@@ -129,7 +136,12 @@ const BELT_RATE: usize = 9;
 /// translational weights use the contact point's velocity (v_x − r·ω_y, v_y + r·ω_x)
 /// and the rotational ones the inertia about the contact point (I + m r²).
 /// `rim` is the index of the rim spin (None when the rim is held).
-fn ring_motion(c: &dyn Fn(usize) -> (f64, f64), p: &crate::RingParams, r: f64, rim: Option<(usize, f64)>) -> Motion {
+fn ring_motion(
+    c: &dyn Fn(usize) -> (f64, f64),
+    p: &crate::RingParams,
+    r: f64,
+    rim: Option<(usize, f64)>,
+) -> Motion {
     let (m, ix, iy) = (p.belt_mass, p.belt_ixx, p.belt_iyy);
     let (vx, vy, vz) = (c(BELT_VELOCITY), c(BELT_VELOCITY + 1), c(BELT_VELOCITY + 2));
     let (wx, wy, wz) = (c(BELT_RATE), c(BELT_RATE + 1), c(BELT_RATE + 2));
@@ -206,7 +218,8 @@ pub fn rolling_modes(tire: RigidRing, fz_n: f64, speed_kmh: f64) -> Result<Vec<M
     modes_of(&jac, |c| ring_motion(c, &p, r, Some((n, i_w))))
 }
 
-fn rig_config(speed_kmh: f64) -> RigConfig {
+/// The rig of the modal analysis: flat road, free spin, defaults of [`RigConfig`].
+pub(crate) fn rig_config(speed_kmh: f64) -> RigConfig {
     RigConfig {
         speed_kmh: Schedule::Constant(speed_kmh),
         fz_n: None,

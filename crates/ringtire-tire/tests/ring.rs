@@ -25,7 +25,10 @@ fn rig(toml_text: &str) -> Rig<RigidRing> {
 
 /// Channel index by name.
 fn idx(rig: &Rig<RigidRing>, name: &str) -> usize {
-    rig.channels().iter().position(|c| c.name == name).expect(name)
+    rig.channels()
+        .iter()
+        .position(|c| c.name == name)
+        .expect(name)
 }
 
 /// Run `rig` for `duration` at step `h`, sampling every step.
@@ -43,7 +46,10 @@ fn run(rig: &mut Rig<RigidRing>, duration: f64, h: f64) -> Vec<Vec<f64>> {
 }
 
 fn first<'a>(modes: &'a [Mode], name: &str) -> &'a Mode {
-    modes.iter().find(|m| m.name == name).unwrap_or_else(|| panic!("no {name} mode in {modes:?}"))
+    modes
+        .iter()
+        .find(|m| m.name == name)
+        .unwrap_or_else(|| panic!("no {name} mode in {modes:?}"))
 }
 
 #[test]
@@ -78,8 +84,18 @@ fn rolling_modes_match_the_seed_paper_within_ten_percent() {
         ("anti_phase_rotation", 86.0),
     ] {
         let m = first(&modes, name);
-        assert!((m.frequency_hz / f - 1.0).abs() < 0.10, "{name}: {m:?} vs {f} Hz");
-        assert!(m.damping_ratio > 0.0 && m.damping_ratio < 1.0, "{name}: {m:?}");
+        println!(
+            "mode {name}: {:.2} Hz, zeta {:.3} (paper {f} Hz)",
+            m.frequency_hz, m.damping_ratio
+        );
+        assert!(
+            (m.frequency_hz / f - 1.0).abs() < 0.10,
+            "{name}: {m:?} vs {f} Hz"
+        );
+        assert!(
+            m.damping_ratio > 0.0 && m.damping_ratio < 1.0,
+            "{name}: {m:?}"
+        );
     }
 }
 
@@ -97,11 +113,23 @@ fn spinning_free_belt_splits_into_the_gyroscopic_whirl_pair() {
         (b + (b * b + 4.0 * w0 * w0).sqrt()) / 2.0,
     );
     let modes = held_rim_modes(&tire, omega).unwrap();
-    let tilt: Vec<&Mode> = modes.iter().filter(|m| m.name == "camber" || m.name == "yaw").collect();
+    let tilt: Vec<&Mode> = modes
+        .iter()
+        .filter(|m| m.name == "camber" || m.name == "yaw")
+        .collect();
     assert_eq!(tilt.len(), 2, "{modes:?}");
-    let natural = |m: &Mode| m.frequency_hz / (1.0 - m.damping_ratio.powi(2)).sqrt() * std::f64::consts::TAU;
-    assert!((natural(tilt[0]) / lo - 1.0).abs() < 0.01, "{:?} vs {lo}", tilt[0]);
-    assert!((natural(tilt[1]) / hi - 1.0).abs() < 0.01, "{:?} vs {hi}", tilt[1]);
+    let natural =
+        |m: &Mode| m.frequency_hz / (1.0 - m.damping_ratio.powi(2)).sqrt() * std::f64::consts::TAU;
+    assert!(
+        (natural(tilt[0]) / lo - 1.0).abs() < 0.01,
+        "{:?} vs {lo}",
+        tilt[0]
+    );
+    assert!(
+        (natural(tilt[1]) / hi - 1.0).abs() < 0.01,
+        "{:?} vs {hi}",
+        tilt[1]
+    );
 }
 
 #[test]
@@ -114,7 +142,14 @@ fn camber_yaw_split_grows_with_speed() {
     };
     // From the paper's 39 km/h up; below it the split stays near its standstill value
     // (docs/validation/rigid-ring.md).
-    let s: Vec<f64> = [39.0, 70.0, 100.0, 140.0].iter().map(|&v| split(v)).collect();
+    let s: Vec<f64> = [39.0, 70.0, 100.0, 140.0]
+        .iter()
+        .map(|&v| split(v))
+        .collect();
+    println!(
+        "camber-yaw split at 39/70/100/140 km/h: {s:?} Hz; at 5 km/h {} Hz",
+        split(5.0)
+    );
     assert!(s.windows(2).all(|w| w[1] > w[0]), "split {s:?} Hz");
 }
 
@@ -174,7 +209,11 @@ fn static_stiffnesses_equal_the_tir_values() {
     let (mut lo, mut hi) = (0.25, 0.32);
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        if at(mid).0 > 4000.0 { lo = mid } else { hi = mid }
+        if at(mid).0 > 4000.0 {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     let z0 = 0.5 * (lo + hi);
     let s0 = at(z0).1;
@@ -186,7 +225,12 @@ fn static_stiffnesses_equal_the_tir_values() {
         let mut s = s_eq;
         s.belt_offset -= dp;
         s.belt_rotation.z -= dpsi;
-        static_wrench(&tire, &s, base + dp, Rot3::from_axis_angle(&Vec3::z_axis(), dpsi))
+        static_wrench(
+            &tire,
+            &s,
+            base + dp,
+            Rot3::from_axis_angle(&Vec3::z_axis(), dpsi),
+        )
     };
     let d = 1e-4;
     let (fx, _, _) = moved(Vec3::new(d, 0.0, 0.0), 0.0);
@@ -205,6 +249,7 @@ fn static_stiffnesses_equal_the_tir_values() {
         ("Cpsi", cpsi, 5000.0),
         ("Cz", cz, 209_651.5),
     ] {
+        println!("static {name}: {got:.1} vs .tir {want}");
         assert!((got / want - 1.0).abs() < 0.02, "{name}: {got} vs {want}");
     }
 }
@@ -214,7 +259,10 @@ fn steady_rolling_converges_to_the_mf_steady_state() {
     let mf = mf();
     // Cornering at 3° and braking at about 4 % slip (driven rim), 4000 N, 39 km/h.
     for (toml_text, label) in [
-        ("speed_kmh = 39.0\nfz_n = 4000.0\nslip_angle_deg = 3.0", "cornering"),
+        (
+            "speed_kmh = 39.0\nfz_n = 4000.0\nslip_angle_deg = 3.0",
+            "cornering",
+        ),
         (
             "speed_kmh = 39.0\nfz_n = 4000.0\nslip_angle_deg = 1.0\nspin = \"driven\"\nwheel_speed_rpm = 326.0",
             "braking",
@@ -229,11 +277,15 @@ fn steady_rolling_converges_to_the_mf_steady_state() {
             last[idx(&r, "re")],
             last[idx(&r, "omega")],
         );
-        let alpha = (last[idx(&r, "alpha")]).max(0.0);
         let kappa = -(vx - re * om) / vx; // κ = −Vsx/|Vx|
-        let alpha_wheel = if label == "cornering" { 3f64.to_radians() } else { 1f64.to_radians() };
-        let o = mf.evaluate(&MfInput::new(fz, vx).with_slip(kappa, alpha_wheel)).forces;
-        let _ = alpha;
+        let alpha_wheel = if label == "cornering" {
+            3f64.to_radians()
+        } else {
+            1f64.to_radians()
+        };
+        let o = mf
+            .evaluate(&MfInput::new(fz, vx).with_slip(kappa, alpha_wheel))
+            .forces;
         for (name, got, want) in [
             ("fx", last[idx(&r, "contact.fx")], o.fx),
             ("fy", last[idx(&r, "contact.fy")], o.fy),
@@ -243,6 +295,7 @@ fn steady_rolling_converges_to_the_mf_steady_state() {
             ("hub fy", last[idx(&r, "fy")], o.fy),
         ] {
             let scale = want.abs().max(0.01 * fz);
+            println!("steady {label} {name}: ring {got:.3} MF {want:.3}");
             assert!(
                 (got - want).abs() < 0.005 * scale,
                 "{label} {name}: {got} vs MF {want} (kappa {kappa} state {}, alpha state {}, yaw {} {} mz {})",
@@ -255,7 +308,6 @@ fn steady_rolling_converges_to_the_mf_steady_state() {
         }
     }
 }
-
 
 /// Distance travelled until `signal` first reaches 63.2 % of its change from `start` to
 /// its final value [m].
@@ -276,15 +328,20 @@ fn relaxation_distance(signal: &[f64], times: &[f64], t_step: f64, speed: f64) -
 #[test]
 fn slip_angle_step_gives_the_mf_relaxation_length() {
     // σy = Kyα/Cy of the MF at 4000 N [B2010 (19)] (0.338 m, literature.md §2.4).
-    let (sigma_x, sigma_y) = mf().relaxation_lengths(4000.0, 0.0, 220_000.0);
-    let _ = sigma_x;
-    let mut r = rig("speed_kmh = 39.0\nfz_n = 4000.0\nslip_angle_deg = [[0.0, 0.0], [0.3, 0.0], [0.3, 1.0]]");
+    let (_, sigma_y) = mf().relaxation_lengths(4000.0, 0.0, 220_000.0);
+    let mut r = rig(
+        "speed_kmh = 39.0\nfz_n = 4000.0\nslip_angle_deg = [[0.0, 0.0], [0.3, 0.0], [0.3, 1.0]]",
+    );
     let h = 2.5e-4;
     let rows = run(&mut r, 1.5, h);
     let times: Vec<f64> = (1..=rows.len()).map(|i| i as f64 * h).collect();
     let fy: Vec<f64> = rows.iter().map(|row| row[idx(&r, "fy")]).collect();
     let sigma = relaxation_distance(&fy, &times, 0.3, 39.0 / 3.6);
-    assert!((sigma / sigma_y - 1.0).abs() < 0.10, "σ from the step {sigma} m vs MF σy {sigma_y} m");
+    println!("relaxation: step {sigma:.4} m, MF sigma_y {sigma_y:.4} m");
+    assert!(
+        (sigma / sigma_y - 1.0).abs() < 0.10,
+        "σ from the step {sigma} m vs MF σy {sigma_y} m"
+    );
 }
 
 /// RMS of the difference of two equally sampled signals relative to the RMS of `b`.
@@ -296,8 +353,8 @@ fn relative_rms(a: &[f64], b: &[f64]) -> f64 {
 
 #[test]
 fn halving_the_step_changes_the_forces_by_less_than_half_a_percent() {
-    // The rig's recommended step (1 ms, RK4) against 0.5 ms after a brake-torque step and
-    // a slip-angle step; sampled at the same 1 ms instants.
+    // The rig's recommended step (RK4) against half of it after a brake-torque step and a
+    // slip-angle step; sampled at the same instants.
     for (toml_text, channels) in [
         (
             "speed_kmh = 39.0\nfz_n = 4000.0\nbrake_torque_nm = [[0.0, 0.0], [0.2, 0.0], [0.2, 600.0]]",
@@ -308,21 +365,32 @@ fn halving_the_step_changes_the_forces_by_less_than_half_a_percent() {
             ["fy", "fz", "mz"],
         ),
     ] {
+        let h = ringtire_tire::rig::RECOMMENDED_STEP_S;
         let coarse = {
             let mut r = rig(toml_text);
-            run(&mut r, 0.8, 1e-3)
+            run(&mut r, 0.8, h)
         };
         let fine = {
             let mut r = rig(toml_text);
-            run(&mut r, 0.8, 5e-4).into_iter().skip(1).step_by(2).collect::<Vec<_>>()
+            run(&mut r, 0.8, h / 2.0)
+                .into_iter()
+                .skip(1)
+                .step_by(2)
+                .collect::<Vec<_>>()
         };
+        let skip = (0.2 / h).round() as usize;
         let r = rig(toml_text);
         for ch in channels {
             let i = idx(&r, ch);
-            let a: Vec<f64> = coarse[200..].iter().map(|row| row[i]).collect();
-            let b: Vec<f64> = fine[200..].iter().map(|row| row[i]).collect();
+            let a: Vec<f64> = coarse[skip..].iter().map(|row| row[i]).collect();
+            let b: Vec<f64> = fine[skip..].iter().map(|row| row[i]).collect();
             let e = relative_rms(&a, &b);
-            assert!(e < 0.005, "{toml_text}: {ch} changes by {:.3} % RMS", 100.0 * e);
+            println!("halving {ch}: {:.4} % RMS", 100.0 * e);
+            assert!(
+                e < 0.005,
+                "{toml_text}: {ch} changes by {:.3} % RMS",
+                100.0 * e
+            );
         }
     }
 }
@@ -346,8 +414,14 @@ fn free_vibration_decays() {
             v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
         };
         for ch in ["fx", "fy", "fz", "mz"] {
-            let (early, late) = (swing(&rows[..200], ch), swing(&rows[rows.len() - 200..], ch));
-            assert!(late < 0.01 * early, "{speed} km/h {ch}: swing {early} → {late}");
+            let (early, late) = (
+                swing(&rows[..200], ch),
+                swing(&rows[rows.len() - 200..], ch),
+            );
+            assert!(
+                late < 0.01 * early,
+                "{speed} km/h {ch}: swing {early} → {late}"
+            );
         }
     }
 }
@@ -355,13 +429,26 @@ fn free_vibration_decays() {
 #[test]
 fn braked_wheel_locks_and_stays_locked_on_the_moving_road() {
     // 2000 N m exceeds μ·Fz·Re (≈ 1.1·4000·0.30 N m): the wheel locks and slides.
-    let mut r = rig("speed_kmh = 39.0\nfz_n = 4000.0\nbrake_torque_nm = [[0.0, 0.0], [0.1, 0.0], [0.1, 2000.0]]");
+    let mut r = rig(
+        "speed_kmh = 39.0\nfz_n = 4000.0\nbrake_torque_nm = [[0.0, 0.0], [0.1, 0.0], [0.1, 2000.0]]",
+    );
     let rows = run(&mut r, 1.0, 5e-4);
     let (io, ifx, ilock) = (idx(&r, "omega"), idx(&r, "fx"), idx(&r, "brake_locked"));
-    let lock_at = rows.iter().position(|row| row[ilock] == 1.0).expect("the brake locks the wheel");
-    assert!(rows[lock_at..].iter().all(|row| row[io] == 0.0 && row[ilock] == 1.0), "wheel stays locked");
+    let lock_at = rows
+        .iter()
+        .position(|row| row[ilock] == 1.0)
+        .expect("the brake locks the wheel");
+    assert!(
+        rows[lock_at..]
+            .iter()
+            .all(|row| row[io] == 0.0 && row[ilock] == 1.0),
+        "wheel stays locked"
+    );
     let fx_end = rows[rows.len() - 1][ifx];
-    assert!(fx_end < -3000.0 && fx_end > -5500.0, "sliding force {fx_end} N");
+    assert!(
+        fx_end < -3000.0 && fx_end > -5500.0,
+        "sliding force {fx_end} N"
+    );
     assert!(rows.iter().flatten().all(|v| v.is_finite()));
 }
 
@@ -374,7 +461,12 @@ fn braked_wheel_comes_to_rest_and_stays_at_rest() {
     let rows = run(&mut r, 3.0, 5e-4);
     assert!(rows.iter().flatten().all(|v| v.is_finite()));
     let tail = &rows[rows.len() - 2000..]; // last second
-    let (io, ifx, iwind, ix) = (idx(&r, "omega"), idx(&r, "fx"), idx(&r, "deflection.belt.windup"), idx(&r, "axle.x"));
+    let (io, ifx, iwind, ix) = (
+        idx(&r, "omega"),
+        idx(&r, "fx"),
+        idx(&r, "deflection.belt.windup"),
+        idx(&r, "axle.x"),
+    );
     assert!(tail.iter().all(|row| row[io] == 0.0), "rim at rest");
     let spread = |i: usize| {
         let v: Vec<f64> = tail.iter().map(|row| row[i]).collect();
@@ -382,7 +474,8 @@ fn braked_wheel_comes_to_rest_and_stays_at_rest() {
     };
     assert!(spread(ifx) < 1.0, "no chatter: Fx spread {} N", spread(ifx));
     // Creep: the mean wind-up over the first and the last 0.1 s of that second.
-    let mean = |rows: &[Vec<f64>]| rows.iter().map(|row| row[iwind]).sum::<f64>() / rows.len() as f64;
+    let mean =
+        |rows: &[Vec<f64>]| rows.iter().map(|row| row[iwind]).sum::<f64>() / rows.len() as f64;
     let creep = (mean(&tail[tail.len() - 200..]) - mean(&tail[..200])).abs();
     assert!(creep < 1e-7, "no creep: wind-up moved {creep} rad");
     assert!(spread(ix) < 1e-9, "axle at rest");
@@ -390,23 +483,42 @@ fn braked_wheel_comes_to_rest_and_stays_at_rest() {
 
 #[test]
 fn wheel_lifted_off_the_road_carries_no_contact_force() {
-    let mut r = rig("speed_kmh = 39.0\naxle_height_m = [[0.0, 0.2927], [0.1, 0.2927], [0.15, 0.40], [0.4, 0.40], [0.45, 0.2927]]");
+    let mut r = rig(
+        "speed_kmh = 39.0\naxle_height_m = [[0.0, 0.2927], [0.1, 0.2927], [0.15, 0.40], [0.4, 0.40], [0.45, 0.2927]]",
+    );
     let rows = run(&mut r, 0.8, 5e-4);
     assert!(rows.iter().flatten().all(|v| v.is_finite()));
-    let (ifz, ifx, ify, ihub) = (idx(&r, "contact.fz"), idx(&r, "contact.fx"), idx(&r, "contact.fy"), idx(&r, "fz"));
+    let (ifz, ifx, ify, ihub) = (
+        idx(&r, "contact.fz"),
+        idx(&r, "contact.fx"),
+        idx(&r, "contact.fy"),
+        idx(&r, "fz"),
+    );
     let airborne = &rows[500..800]; // 0.25–0.4 s
-    assert!(airborne.iter().all(|row| row[ifz] == 0.0 && row[ifx] == 0.0 && row[ify] == 0.0));
+    assert!(
+        airborne
+            .iter()
+            .all(|row| row[ifz] == 0.0 && row[ifx] == 0.0 && row[ify] == 0.0)
+    );
     // On average the hub carries only the belt's weight (BELT_MASS 7.698 kg).
     let mean = airborne.iter().map(|row| row[ihub]).sum::<f64>() / airborne.len() as f64;
-    assert!((mean + 7.698 * 9.81).abs() < 10.0, "hub load in the air {mean} N");
+    assert!(
+        (mean + 7.698 * 9.81).abs() < 10.0,
+        "hub load in the air {mean} N"
+    );
     let end = rows[rows.len() - 1][ifz];
-    assert!((end / 4000.0 - 1.0).abs() < 0.05, "back on the road: {end} N");
+    assert!(
+        (end / 4000.0 - 1.0).abs() < 0.05,
+        "back on the road: {end} N"
+    );
 }
 
 #[test]
 fn positive_slip_angle_gives_negative_fy_forwards_and_positive_in_reverse() {
     let fy = |speed: f64| {
-        let mut r = rig(&format!("speed_kmh = {speed}\nfz_n = 4000.0\nslip_angle_deg = 2.0"));
+        let mut r = rig(&format!(
+            "speed_kmh = {speed}\nfz_n = 4000.0\nslip_angle_deg = 2.0"
+        ));
         let rows = run(&mut r, 1.0, 5e-4);
         assert!(rows.iter().flatten().all(|v| v.is_finite()));
         rows[rows.len() - 1][idx(&r, "fy")]
@@ -414,4 +526,13 @@ fn positive_slip_angle_gives_negative_fy_forwards_and_positive_in_reverse() {
     let (fwd, rev) = (fy(39.0), fy(-20.0));
     assert!(fwd < -1000.0, "forward {fwd}");
     assert!(rev > 1000.0, "reverse {rev}");
+}
+
+#[test]
+fn example_override_file_parses_and_builds_a_tyre() {
+    let ov = RingOverrides::from_file("../../data/ring/example_overrides.toml".as_ref()).unwrap();
+    let tuned = RigidRing::new(mf(), &ov).unwrap();
+    let base = ring();
+    assert!((tuned.params().c_bx / base.params().c_bx - 1.0).abs() < 1e-12);
+    assert!(RingOverrides::from_file("../../data/ring/missing.toml".as_ref()).is_err());
 }

@@ -84,7 +84,10 @@ impl Tire for MfRelaxed {
                 kappa: -rate * s.kappa,
                 alpha: -rate * s.alpha,
             };
-            return (ds, pc.output(&self.mf, 0.0, 0.0, 0.0, 0.0, 0.0, s.kappa, s.alpha));
+            return (
+                ds,
+                pc.output(&self.mf, 0.0, 0.0, 0.0, 0.0, 0.0, s.kappa, s.alpha),
+            );
         }
         let (sigma_x, sigma_y) = self.mf.relaxation_lengths(pc.fz, pc.geo.gamma, pc.pressure);
         let (sigma_x, sigma_y) = (sigma_x.max(0.005), sigma_y.max(0.005));

@@ -38,7 +38,11 @@ impl PointContact {
         let pressure = crate::ring::pressure_or(input.pressure, inflation);
         let h = (input.p_EC_E - input.plane.p_ER_E).dot(&geo.n);
         let touching = geo.cos_gamma > 0.2;
-        let rl = if touching { h / geo.cos_gamma } else { f64::INFINITY };
+        let rl = if touching {
+            h / geo.cos_gamma
+        } else {
+            f64::INFINITY
+        };
         let st = VerticalState {
             gamma: geo.gamma,
             omega: input.omega_rim,
@@ -58,7 +62,11 @@ impl PointContact {
         } else {
             0.0
         };
-        let lever = if touching { geo.r_dir * rl } else { Vec3::zeros() };
+        let lever = if touching {
+            geo.r_dir * rl
+        } else {
+            Vec3::zeros()
+        };
         let v_p = input.v_EC_E + input.w_EC_E.cross(&lever);
         let vcx = v_p.dot(&geo.x_w);
         let vcy = v_p.dot(&geo.y_w);

@@ -60,7 +60,11 @@ impl Schedule {
                 let i = rows.partition_point(|r| r[0] <= t) - 1;
                 let (a, b) = (rows[i], rows[i + 1]);
                 let span = b[0] - a[0];
-                if span <= 0.0 { 0.0 } else { (b[1] - a[1]) / span }
+                if span <= 0.0 {
+                    0.0
+                } else {
+                    (b[1] - a[1]) / span
+                }
             }
         }
     }
@@ -76,7 +80,9 @@ impl Schedule {
         match self {
             Schedule::Constant(v) if !v.is_finite() => bad("must be a finite number"),
             Schedule::Constant(_) => Ok(()),
-            Schedule::Table(rows) if rows.is_empty() => bad("table must have at least one [time_s, value] row"),
+            Schedule::Table(rows) if rows.is_empty() => {
+                bad("table must have at least one [time_s, value] row")
+            }
             Schedule::Table(rows) => {
                 if rows.iter().any(|r| !r[0].is_finite() || !r[1].is_finite()) {
                     return bad("table entries must be finite numbers");
@@ -212,8 +218,12 @@ impl RigConfig {
         if self.brake_torque_nm.any(|v| v < 0.0) {
             return Err(err("brake_torque_nm", "brake torque capacity must be ≥ 0"));
         }
-        if self.slip_angle_deg.any(|v| v.abs() >= 89.0) || self.camber_deg.any(|v| v.abs() >= 60.0) {
-            return Err(err("slip_angle_deg", "slip angle must be within ±89°, camber within ±60°"));
+        if self.slip_angle_deg.any(|v| v.abs() >= 89.0) || self.camber_deg.any(|v| v.abs() >= 60.0)
+        {
+            return Err(err(
+                "slip_angle_deg",
+                "slip angle must be within ±89°, camber within ±60°",
+            ));
         }
         let support = match (&self.fz_n, &self.axle_height_m) {
             (Some(fz), None) => {
@@ -230,18 +240,34 @@ impl RigConfig {
                 }
                 AxleSupport::Height(h.clone())
             }
-            _ => return Err(err("fz_n", "give exactly one of `fz_n` and `axle_height_m`")),
+            _ => {
+                return Err(err(
+                    "fz_n",
+                    "give exactly one of `fz_n` and `axle_height_m`",
+                ));
+            }
         };
         match (self.spin, &self.wheel_speed_rpm) {
             (Spin::Driven, Some(w)) => w.validate("rig.wheel_speed_rpm")?,
-            (Spin::Driven, None) => return Err(err("wheel_speed_rpm", "required when spin = \"driven\"")),
-            (Spin::Free, Some(_)) => return Err(err("wheel_speed_rpm", "only used with spin = \"driven\"")),
+            (Spin::Driven, None) => {
+                return Err(err("wheel_speed_rpm", "required when spin = \"driven\""));
+            }
+            (Spin::Free, Some(_)) => {
+                return Err(err("wheel_speed_rpm", "only used with spin = \"driven\""));
+            }
             (Spin::Free, None) => {}
         }
         match (self.surface, self.drum_radius_m) {
             (Surface::Drum, Some(r)) if r.is_finite() && r > 0.0 => {}
-            (Surface::Drum, _) => return Err(err("drum_radius_m", "a positive drum radius is required when surface = \"drum\"")),
-            (Surface::Flat, Some(_)) => return Err(err("drum_radius_m", "only used with surface = \"drum\"")),
+            (Surface::Drum, _) => {
+                return Err(err(
+                    "drum_radius_m",
+                    "a positive drum radius is required when surface = \"drum\"",
+                ));
+            }
+            (Surface::Flat, Some(_)) => {
+                return Err(err("drum_radius_m", "only used with surface = \"drum\""));
+            }
             (Surface::Flat, None) => {}
         }
         for (key, v) in [
@@ -255,10 +281,10 @@ impl RigConfig {
         if !(self.axle_damping_nspm.is_finite() && self.axle_damping_nspm >= 0.0) {
             return Err(err("axle_damping_nspm", "must be ≥ 0"));
         }
-        if let Some(p) = self.pressure_bar {
-            if !(p.is_finite() && p > 0.0) {
-                return Err(err("pressure_bar", "must be positive"));
-            }
+        if let Some(p) = self.pressure_bar
+            && !(p.is_finite() && p > 0.0)
+        {
+            return Err(err("pressure_bar", "must be positive"));
         }
         if !(self.friction.is_finite() && self.friction >= 0.0) {
             return Err(err("friction", "must be ≥ 0"));
@@ -273,11 +299,12 @@ mod tests {
 
     #[test]
     fn schedule_interpolates_holds_and_steps() {
-        let s: Schedule = toml::from_str::<toml::Table>("s = [[0.0, 0.0], [1.0, 2.0], [1.0, 5.0], [2.0, 5.0]]")
-            .unwrap()["s"]
-            .clone()
-            .try_into()
-            .unwrap();
+        let s: Schedule =
+            toml::from_str::<toml::Table>("s = [[0.0, 0.0], [1.0, 2.0], [1.0, 5.0], [2.0, 5.0]]")
+                .unwrap()["s"]
+                .clone()
+                .try_into()
+                .unwrap();
         assert_eq!(s.at(-1.0), 0.0);
         assert_eq!(s.at(0.5), 1.0);
         assert_eq!(s.at(1.0), 5.0);
@@ -287,15 +314,20 @@ mod tests {
 
     #[test]
     fn unknown_keys_and_missing_support_are_errors() {
-        assert!(toml::from_str::<RigConfig>("speed_kmh = 39.0\nfz_n = 4000.0\nspeed = 1.0").is_err());
+        assert!(
+            toml::from_str::<RigConfig>("speed_kmh = 39.0\nfz_n = 4000.0\nspeed = 1.0").is_err()
+        );
         let c: RigConfig = toml::from_str("speed_kmh = 39.0").unwrap();
         assert!(c.validate().is_err());
         let c: RigConfig = toml::from_str("speed_kmh = 39.0\nfz_n = -5.0").unwrap();
         assert!(c.validate().is_err());
-        let c: RigConfig = toml::from_str("speed_kmh = 39.0\nfz_n = 4000.0\nsurface = \"drum\"").unwrap();
-        assert!(c.validate().is_err());
         let c: RigConfig =
-            toml::from_str("speed_kmh = [[0.0, 39.0], [1.0, 0.0]]\nfz_n = 4000.0\nbrake_torque_nm = 300.0").unwrap();
+            toml::from_str("speed_kmh = 39.0\nfz_n = 4000.0\nsurface = \"drum\"").unwrap();
+        assert!(c.validate().is_err());
+        let c: RigConfig = toml::from_str(
+            "speed_kmh = [[0.0, 39.0], [1.0, 0.0]]\nfz_n = 4000.0\nbrake_torque_nm = 300.0",
+        )
+        .unwrap();
         assert!(matches!(c.validate(), Ok(AxleSupport::Load(_))));
     }
 }

@@ -12,14 +12,16 @@
 //! capacity; once the spin reaches zero the rim is locked (exactly Ω = 0) for as long as
 //! the torque needed to hold it stays within the capacity. No creep, no chatter.
 
+mod bench;
 mod config;
 
 use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
 
+pub use bench::{RECOMMENDED_STEP_S, rig_flat_rtf};
 pub use config::{AxleSupport, RigConfig, Schedule, Spin, Surface};
 
-use crate::tire::{EffectivePlane, Tire, TireInput, TireOutput};
 use crate::TireError;
+use crate::tire::{EffectivePlane, Tire, TireInput, TireOutput};
 
 /// Extra states of the rig after the tyre's: rim spin Ω [rad/s], axle height z [m],
 /// axle vertical velocity [m/s], distance travelled x [m].
@@ -214,8 +216,10 @@ impl<T: Tire> Rig<T> {
         self.time += h;
         if self.state.iter().any(|v| !v.is_finite()) {
             if self.warnings.is_empty() {
-                self.warnings
-                    .push(format!("rig state became non-finite at t = {:.6} s; state reset to rest", self.time));
+                self.warnings.push(format!(
+                    "rig state became non-finite at t = {:.6} s; state reset to rest",
+                    self.time
+                ));
             }
             self.initialise().ok();
             return;
@@ -231,7 +235,9 @@ impl<T: Tire> Rig<T> {
         let capacity = self.config.brake_torque_nm.at(t);
         if self.locked {
             let input = self.input();
-            let ts = self.tire.evaluate(&T::State::unpack(&self.state[..n]), &input);
+            let ts = self
+                .tire
+                .evaluate(&T::State::unpack(&self.state[..n]), &input);
             if capacity <= 0.0 || self.spin_torque(t, &input, &ts.1).abs() > capacity {
                 self.locked = false;
             }
@@ -244,7 +250,9 @@ impl<T: Tire> Rig<T> {
                 self.state[n] = 0.0;
                 self.locked = true;
                 let input = self.input();
-                let ts = self.tire.evaluate(&T::State::unpack(&self.state[..n]), &input);
+                let ts = self
+                    .tire
+                    .evaluate(&T::State::unpack(&self.state[..n]), &input);
                 if self.spin_torque(t, &input, &ts.1).abs() > capacity {
                     self.locked = false;
                     self.state[n] = now;
@@ -419,7 +427,8 @@ impl<T: Tire> System for RigSystem<'_, T> {
             Spin::Free if rig.locked => 0.0,
             Spin::Free => {
                 let omega = y[n];
-                let brake = rig.config.brake_torque_nm.at(t) * -omega.signum() * f64::from(omega != 0.0);
+                let brake =
+                    rig.config.brake_torque_nm.at(t) * -omega.signum() * f64::from(omega != 0.0);
                 (rig.spin_torque(t, &input, &out) + brake) / rig.spin_inertia
             }
         };

@@ -18,13 +18,14 @@ pub use params::{RingInputs, RingOverrides, RingParamError, RingParams, SplitPoi
 pub use state::RingState;
 pub use vertical::VerticalCharacteristic;
 
+use crate::TireError;
 use crate::geometry::ContactGeometry;
 use crate::tire::{ContactOutput, MassProperties, Tire, TireInput, TireOutput};
-use crate::TireError;
 
-/// Smallest relaxation length used in the slip equations [m] (a vanishing contact
-/// patch at the lift-off load would make them singular).
-const MIN_RELAXATION_LENGTH: f64 = 0.005;
+/// Smallest contact relaxation length [m]: σc = max(a, 0.02 m) as in the public MF 6.x
+/// port noted in `literature.md` §3.6.9; a vanishing patch near lift-off would make the
+/// slip equations singular (and stiff: rate |Vx|/σc).
+const MIN_RELAXATION_LENGTH: f64 = 0.02;
 
 /// Cosine of the largest inclination to the road for which the wheel can touch it.
 const MIN_COS_INCLINATION: f64 = 0.2;
@@ -143,7 +144,11 @@ pub(crate) fn lagged_forces(
 
 /// The pressure of an input, or the file's inflation pressure when not given.
 pub(crate) fn pressure_or(p: f64, inflation: f64) -> f64 {
-    if p.is_finite() && p > 0.0 { p } else { inflation }
+    if p.is_finite() && p > 0.0 {
+        p
+    } else {
+        inflation
+    }
 }
 
 /// Low-speed blending factor of DAMP_VLOW: 1 at rest, 0 from VXLOW on (half cosine).
@@ -407,8 +412,14 @@ impl Tire for RigidRing {
             .contact_relaxation_length
             .unwrap_or(a)
             .max(MIN_RELAXATION_LENGTH);
-        let sigma_t = p.trail_relaxation_length.unwrap_or(sigma_c).max(MIN_RELAXATION_LENGTH);
-        let sigma_g = p.camber_relaxation_length.unwrap_or(sigma_c).max(MIN_RELAXATION_LENGTH);
+        let sigma_t = p
+            .trail_relaxation_length
+            .unwrap_or(sigma_c)
+            .max(MIN_RELAXATION_LENGTH);
+        let sigma_g = p
+            .camber_relaxation_length
+            .unwrap_or(sigma_c)
+            .max(MIN_RELAXATION_LENGTH);
         let q_z = rho.max(0.0);
         let v_bsx = vcx - re * omega_b + q_z * plane.d_beta_y_dt; // seed Eq. (7)
         let psi_patch = phi.z + s.contact.z; // ψ_rb + ψ_rc
@@ -494,7 +505,9 @@ impl Tire for RigidRing {
         // force acts on the belt's spin with the effective rolling radius, the lever
         // that is work-conjugate to the slip velocity of seed Eq. (7).
         let f_c = geo.x_w * fsx + geo.y_w * fsy + n * fz;
-        let m_c = geo.x_w * msx + geo.y_w * msy + n * m_cz
+        let m_c = geo.x_w * msx
+            + geo.y_w * msy
+            + n * m_cz
             + lever.cross(&(geo.y_w * fsy + n * fz))
             + (geo.r_dir * re).cross(&(geo.x_w * fsx));
 
@@ -515,7 +528,8 @@ impl Tire for RigidRing {
             0.0
         };
         let f_hub = -f_sw_E + n * f_bottom;
-        let m_hub = -m_sw_E + d_E.cross(&(-f_sw_E)) + (geo.r_dir * (h_c / cos_g)).cross(&(n * f_bottom));
+        let m_hub =
+            -m_sw_E + d_E.cross(&(-f_sw_E)) + (geo.r_dir * (h_c / cos_g)).cross(&(n * f_bottom));
 
         let rate = RingState {
             belt_offset: d_rate,

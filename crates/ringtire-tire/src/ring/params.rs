@@ -333,9 +333,13 @@ impl RingParams {
         let c_bx = ov.c_bx_npm.unwrap_or(modal_stiffness(m, i.freq_long));
         let c_bz = ov.c_bz_npm.unwrap_or(modal_stiffness(m, i.freq_long));
         let c_by = ov.c_by_npm.unwrap_or(modal_stiffness(m, i.freq_lat));
-        let c_bgamma = ov.c_bgamma_nmprad.unwrap_or(modal_stiffness(ix, i.freq_yaw));
+        let c_bgamma = ov
+            .c_bgamma_nmprad
+            .unwrap_or(modal_stiffness(ix, i.freq_yaw));
         let c_bpsi = ov.c_bpsi_nmprad.unwrap_or(modal_stiffness(ix, i.freq_yaw));
-        let c_btheta = ov.c_btheta_nmprad.unwrap_or(modal_stiffness(iy, i.freq_windup));
+        let c_btheta = ov
+            .c_btheta_nmprad
+            .unwrap_or(modal_stiffness(iy, i.freq_windup));
         let c_bx = positive("c_bx_npm", c_bx)?;
         let c_by = positive("c_by_npm", c_by)?;
         let c_bz = positive("c_bz_npm", c_bz)?;
@@ -352,8 +356,14 @@ impl RingParams {
             "longitudinal_stiffness_npm",
             ov.longitudinal_stiffness_npm.unwrap_or(split.cx),
         )?;
-        let cy = positive("lateral_stiffness_npm", ov.lateral_stiffness_npm.unwrap_or(split.cy))?;
-        let cpsi = positive("yaw_stiffness_nmprad", ov.yaw_stiffness_nmprad.unwrap_or(split.cpsi))?;
+        let cy = positive(
+            "lateral_stiffness_npm",
+            ov.lateral_stiffness_npm.unwrap_or(split.cy),
+        )?;
+        let cpsi = positive(
+            "yaw_stiffness_nmprad",
+            ov.yaw_stiffness_nmprad.unwrap_or(split.cpsi),
+        )?;
         let a = positive("contact half length a", split.a)?;
         let kxk = positive("slip stiffness Kxk", split.kxk)?;
         let kya = positive("cornering stiffness Kya", split.kya)?;
@@ -397,7 +407,9 @@ impl RingParams {
             k_btheta: ov
                 .k_btheta_nmsprad
                 .unwrap_or(modal_damper(iy, c_btheta, i.damp_windup)),
-            k_bpsi: ov.k_bpsi_nmsprad.unwrap_or(modal_damper(ix, c_bpsi, i.damp_yaw)),
+            k_bpsi: ov
+                .k_bpsi_nmsprad
+                .unwrap_or(modal_damper(ix, c_bpsi, i.damp_yaw)),
             c_rx,
             c_ry,
             c_rpsi,
@@ -510,7 +522,10 @@ mod tests {
         let bad: RingOverrides = toml::from_str("belt_mass_kg = -1.0").unwrap();
         assert!(matches!(
             RingParams::derive(&tno_inputs(), &tno_split(), &bad),
-            Err(RingParamError::NotPositive { name: "belt_mass_kg", .. })
+            Err(RingParamError::NotPositive {
+                name: "belt_mass_kg",
+                ..
+            })
         ));
     }
 }

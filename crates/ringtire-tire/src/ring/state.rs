@@ -60,7 +60,13 @@ impl OdeState for RingState {
     }
 
     fn pack(&self, out: &mut [f64]) {
-        let v = [self.belt_offset, self.belt_velocity, self.belt_rotation, self.belt_rate, self.contact];
+        let v = [
+            self.belt_offset,
+            self.belt_velocity,
+            self.belt_rotation,
+            self.belt_rate,
+            self.contact,
+        ];
         for (i, vec) in v.iter().enumerate() {
             out[3 * i..3 * i + 3].copy_from_slice(vec.as_slice());
         }

@@ -13,9 +13,15 @@ pub fn run(tir: &Path, fz_n: f64, speed_kmh: f64, ring: Option<&Path>, json: boo
     if json {
         println!("{}", serde_json::to_string_pretty(&modes)?);
     } else {
-        println!("{:<22} {:>14} {:>14}", "mode", "frequency_hz", "damping_ratio");
+        println!(
+            "{:<22} {:>14} {:>14}",
+            "mode", "frequency_hz", "damping_ratio"
+        );
         for m in &modes {
-            println!("{:<22} {:>14.2} {:>14.4}", m.name, m.frequency_hz, m.damping_ratio);
+            println!(
+                "{:<22} {:>14.2} {:>14.4}",
+                m.name, m.frequency_hz, m.damping_ratio
+            );
         }
     }
     Ok(())
