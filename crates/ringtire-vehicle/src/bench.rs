@@ -65,3 +65,71 @@ pub fn vehicle_mf_rtf() -> f64 {
     };
     simulated / seconds
 }
+
+/// Step of the rigid-ring benchmark [s]: the explicit tire-state update is stable with the
+/// ring's belt and contact modes up to about 0.2 ms (diverges at 0.5 ms).
+const RING_STEP_S: f64 = 2e-4;
+
+/// Real-time factor of the default vehicle on four rigid-ring tires (TNO 205/60R15) with
+/// the 3D tandem-cam enveloping model on every wheel, on the ISO 8608 "bad asphalt" road
+/// (class C), 80 km/h held, light steer, step 0.2 ms, 1 s runs repeated for about 1.5 s;
+/// simulated s per CPU s of the measuring thread (else per wall s).
+pub fn vehicle_ring_rtf() -> f64 {
+    use ringtire_road::iso8608::Iso8608;
+    use ringtire_tire::envelope::{EnvelopeParams, RoadContact, WheelPose};
+    let params = VehicleFile::from_toml_str(VEHICLE, "b_class_hatchback.toml")
+        .and_then(|f| f.to_params())
+        .expect("embedded vehicle parses");
+    let mf = ringtire_mf::MagicFormula::from_tir_str(TIR, "TNO_car205_60R15.tir")
+        .expect("embedded .tir parses");
+    let cams = EnvelopeParams::from_tir(mf.params()).expect("embedded .tir cams are valid");
+    let tire = ringtire_tire::RigidRing::new(mf, &ringtire_tire::RingOverrides::default())
+        .expect("ring tire builds");
+    let road = Iso8608::bad_asphalt(1).generate();
+    let flat = [EffectivePlane::level(0.0); 4];
+    let init = InitialConditions {
+        speed: 80.0 / 3.6,
+        ..Default::default()
+    };
+    let controls = crate::Controls {
+        steering_wheel_angle: 0.1,
+        throttle: 0.15,
+        ..Default::default()
+    };
+    let start = Instant::now();
+    let cpu0 = thread_cpu_s();
+    let mut simulated = 0.0;
+    while start.elapsed().as_secs_f64() < 1.5 {
+        let mut v =
+            Vehicle::new(params.clone(), tire.clone(), init, &flat).expect("vehicle builds");
+        let mut contacts: Vec<RoadContact> = v
+            .tire_outputs()
+            .iter()
+            .map(|o| RoadContact::enveloping(cams, o.contact.b).expect("enveloper builds"))
+            .collect();
+        let mut planes = flat;
+        for _ in 0..(1.0 / RING_STEP_S) as usize {
+            let inputs = v.tire_inputs(&planes);
+            let outputs = v.tire_outputs();
+            for i in 0..4 {
+                let pose = WheelPose {
+                    p_EC_E: inputs[i].p_EC_E,
+                    v_EC_E: inputs[i].v_EC_E,
+                    r_EC: inputs[i].r_EC,
+                };
+                planes[i] =
+                    contacts[i].plane(&road, &pose, outputs[i].contact.a, outputs[i].contact.b);
+            }
+            if v.step(RING_STEP_S, &controls, &planes).is_err() {
+                break;
+            }
+        }
+        simulated += v.time();
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let seconds = match (cpu0, thread_cpu_s()) {
+        (Some(a), Some(b)) if b > a => b - a,
+        _ => wall,
+    };
+    simulated / seconds
+}

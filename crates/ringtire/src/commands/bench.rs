@@ -16,6 +16,7 @@ fn measure() -> Vec<Figure> {
         ("rig_flat_rtf", ringtire_tire::rig::rig_flat_rtf()),
         ("rig_oblique_cleat_rtf", ringtire_tire::envelope::bench::rig_oblique_cleat_rtf()),
         ("vehicle_mf_rtf", ringtire_vehicle::bench::vehicle_mf_rtf()),
+        ("vehicle_ring_rtf", ringtire_vehicle::bench::vehicle_ring_rtf()),
     ]
 }
 
