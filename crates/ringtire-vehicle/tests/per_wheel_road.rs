@@ -1,0 +1,43 @@
+//! Each wheel has its own road contact: a 1 cm step under the right wheels only loads the
+//! right wheels and rolls the body, while the left wheels see a flat road.
+mod common;
+use common::*;
+use ringtire_tire::EffectivePlane;
+use ringtire_vehicle::Controls;
+
+#[test]
+fn a_step_under_the_right_wheels_only_loads_the_right_wheels() {
+    let mut v = vehicle_at(SimpleTire::default(), 45.0 / 3.6);
+    let step_x = 10.0;
+    let (mut max_right, mut max_left, mut max_roll): (f64, f64, f64) = (0.0, 0.0, 0.0);
+    let static_fz: Vec<f64> = v.tire_outputs().iter().map(|o| o.contact.fz).collect();
+    for _ in 0..1000 {
+        let centres = v.wheel_centres();
+        // Right wheels (FR, RR): road 1 cm higher beyond x = 10 m; left wheels: flat.
+        let planes: [EffectivePlane; 4] = std::array::from_fn(|i| {
+            let right = i % 2 == 1;
+            EffectivePlane::level(if right && centres[i].x > step_x {
+                0.01
+            } else {
+                0.0
+            })
+        });
+        v.step(0.002, &Controls::default(), &planes).unwrap();
+        let out = v.tire_outputs();
+        max_right = max_right.max(out[1].contact.fz - static_fz[1]);
+        max_left = max_left.max((out[0].contact.fz - static_fz[0]).abs());
+        let mut s = vec![0.0; v.channels().len()];
+        v.sample(&mut s);
+        max_roll = max_roll.max(s[channel(&v, "roll")].abs());
+    }
+    println!(
+        "ΔFz right {max_right:.0} N, |ΔFz| left {max_left:.0} N, max roll {:.3} deg",
+        max_roll.to_degrees()
+    );
+    assert!(max_right > 1000.0, "the step loads the right front wheel");
+    assert!(
+        max_left < 0.5 * max_right,
+        "the left front wheel sees much less"
+    );
+    assert!(max_roll > 0.05f64.to_radians(), "the body rolls");
+}
