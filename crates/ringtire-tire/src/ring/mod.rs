@@ -298,9 +298,14 @@ impl RingOverrides {
             path: path.to_path_buf(),
             message: e.to_string(),
         })?;
-        toml::from_str(&text).map_err(|e| TireError::Toml {
-            path: path.to_path_buf(),
-            message: e.to_string(),
+        toml::from_str(&text).map_err(|e| {
+            let line = e
+                .span()
+                .map_or(1, |s| text[..s.start].matches('\n').count() + 1);
+            TireError::Toml {
+                path: path.to_path_buf(),
+                message: format!("line {line}: {}", e.message()),
+            }
         })
     }
 }
@@ -475,7 +480,10 @@ impl Tire for RigidRing {
         } else {
             -p.c_rpsi / p.k_rpsi * u.z
         };
-        let m_cz = p.c_rpsi * u.z + p.k_rpsi * dpsi_rc;
+        // DEVIATION (beyond seed Eq. 12): on a twisted effective road (an oblique
+        // obstacle) the rows whose forward slope is steeper push the patch back harder,
+        // a yaw moment Fz·⟨y²⟩·∂(tan βy)/∂y (envelope::Envelope::twist).
+        let m_cz = p.c_rpsi * u.z + p.k_rpsi * dpsi_rc + fz * plane.twist_arm;
 
         // Relaxation of the slips (seed Eq. 9), static yaw deflection ψ_st (seed Eq. 9).
         let speed = vcx.abs();
