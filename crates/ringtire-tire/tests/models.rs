@@ -86,3 +86,34 @@ fn relaxed_mf_lags_a_slip_angle_step_with_sigma_y() {
         "{distance} m vs σy {sigma_y} m"
     );
 }
+
+#[test]
+fn locked_wheel_sliding_backwards_is_pushed_forwards_by_every_model() {
+    // Road at −20 km/h, wheel locked: the tyre slides backwards, friction acts forwards.
+    let cfg = "speed_kmh = -20.0\nfz_n = 4000.0\nbrake_torque_nm = [[0.0, 0.0], [0.1, 0.0], [0.1, 3000.0]]";
+    fn final_fx<T: Tire>(tire: T, cfg: &str) -> f64 {
+        let cfg: RigConfig = toml::from_str(cfg).unwrap();
+        let mut rig = Rig::new(tire, cfg, EffectivePlane::level(0.0)).unwrap();
+        let i = rig.channels().iter().position(|c| c.name == "fx").unwrap();
+        let mut row = vec![0.0; rig.channels().len()];
+        for _ in 0..1600 {
+            rig.step(5e-4);
+        }
+        rig.sample(&mut row);
+        assert!(rig.is_locked());
+        row[i]
+    }
+    for (name, fx) in [
+        ("mf_steady", final_fx(MfSteady::new(mf()), cfg)),
+        ("mf_relaxed", final_fx(MfRelaxed::new(mf()), cfg)),
+        (
+            "rigid_ring",
+            final_fx(
+                RigidRing::new(mf(), &RingOverrides::default()).unwrap(),
+                cfg,
+            ),
+        ),
+    ] {
+        assert!(fx > 2000.0, "{name}: Fx {fx} N");
+    }
+}

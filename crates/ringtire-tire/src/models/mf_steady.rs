@@ -30,11 +30,14 @@ impl Tire for MfSteady {
         if pc.fz <= 0.0 {
             return ((), pc.output(&self.mf, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0));
         }
-        // κ = −Vsx/|Vx|, tan α = Vsy/|Vx| [P2012 (2.12)]; below VXLOW the denominator is
-        // held at VXLOW (DEVIATION: MFeval divides by |Vx| and then reduces κ, α).
+        // tan α = Vsy/|Vx| [P2012 (2.12)]; κ = −Vsx/Vx with the signed speed, the
+        // convention the MF's backward-speed rule (Fx sign flip for Vx < 0, MFeval) is
+        // made for: a locked wheel has κ = −1 in either direction. Below VXLOW the
+        // denominator is held at VXLOW (DEVIATION: MFeval divides by Vx and then
+        // reduces κ, α).
         let vxlow = self.mf.params().c.model.vxlow.max(1e-3);
         let denom = pc.vcx.abs().max(vxlow);
-        let kappa = -pc.vsx / denom;
+        let kappa = -pc.vsx / (denom * if pc.vcx < 0.0 { -1.0 } else { 1.0 });
         let alpha = (pc.vcy / denom).atan();
         let f = self.mf.forces(&MfInput {
             fz: pc.fz,
