@@ -22,10 +22,6 @@ pub struct EffectivePlane {
     /// Rate of change of the effective plane's longitudinal slope βy [rad/s]; it shifts
     /// the effective rolling radius when rolling over obstacles (0 on an even road).
     pub d_beta_y_dt: f64,
-    /// Twist of the effective road times the mean square lateral cam position,
-    /// ⟨y²⟩·∂(tan βy)/∂y [m] (0 on an even road): the load Fz acting on a road whose
-    /// forward slope differs across the patch yaws the contact by Fz·`twist_arm`.
-    pub twist_arm: f64,
     /// Friction scale of the surface [-] (1 = the tire's measured friction).
     pub friction: f64,
 }
@@ -37,7 +33,6 @@ impl EffectivePlane {
             p_ER_E: Vec3::new(0.0, 0.0, height),
             n_R_E: Unit::new_unchecked(Vec3::z()),
             d_beta_y_dt: 0.0,
-            twist_arm: 0.0,
             friction: 1.0,
         }
     }

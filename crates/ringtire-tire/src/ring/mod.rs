@@ -480,10 +480,7 @@ impl Tire for RigidRing {
         } else {
             -p.c_rpsi / p.k_rpsi * u.z
         };
-        // DEVIATION (beyond seed Eq. 12): on a twisted effective road (an oblique
-        // obstacle) the rows whose forward slope is steeper push the patch back harder,
-        // a yaw moment Fz·⟨y²⟩·∂(tan βy)/∂y (envelope::Envelope::twist).
-        let m_cz = p.c_rpsi * u.z + p.k_rpsi * dpsi_rc + fz * plane.twist_arm;
+        let m_cz = p.c_rpsi * u.z + p.k_rpsi * dpsi_rc;
 
         // Relaxation of the slips (seed Eq. 9), static yaw deflection ψ_st (seed Eq. 9).
         let speed = vcx.abs();
