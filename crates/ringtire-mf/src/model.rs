@@ -237,7 +237,11 @@ impl MagicFormula {
         let (rl, mut rho) = vertical::loaded_radius(c, version, &st, dpi, fz_rl, r_omega);
         // MFeval's vertical stiffness output is Fz/ρ with the load its radius used
         // (6.1/5.2: max(Fz, FZMIN) with limits on; 6.2: the limited Fz), ρ := 1e-6 at zero load.
-        let fz_cz = if version == MfVersion::Mf62 { forces.fz } else { fz_rl };
+        let fz_cz = if version == MfVersion::Mf62 {
+            forces.fz
+        } else {
+            fz_rl
+        };
         if fz_cz == 0.0 {
             rho = 1e-6;
         }

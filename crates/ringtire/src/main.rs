@@ -12,7 +12,11 @@ mod commands;
 pub type CliResult = Result<(), Box<dyn std::error::Error>>;
 
 #[derive(Parser)]
-#[command(name = "ringtire", version, about = "Rigid-ring tire and vehicle dynamics on uneven roads")]
+#[command(
+    name = "ringtire",
+    version,
+    about = "Rigid-ring tire and vehicle dynamics on uneven roads"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

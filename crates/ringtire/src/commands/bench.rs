@@ -14,9 +14,15 @@ fn measure() -> Vec<Figure> {
         ("mf_evals_per_s", ringtire_mf::bench::mf_evals_per_s()),
         ("crg_height_ns", ringtire_road::bench::crg_height_ns()),
         ("rig_flat_rtf", ringtire_tire::rig::rig_flat_rtf()),
-        ("rig_oblique_cleat_rtf", ringtire_tire::envelope::bench::rig_oblique_cleat_rtf()),
+        (
+            "rig_oblique_cleat_rtf",
+            ringtire_tire::envelope::bench::rig_oblique_cleat_rtf(),
+        ),
         ("vehicle_mf_rtf", ringtire_vehicle::bench::vehicle_mf_rtf()),
-        ("vehicle_ring_rtf", ringtire_vehicle::bench::vehicle_ring_rtf()),
+        (
+            "vehicle_ring_rtf",
+            ringtire_vehicle::bench::vehicle_ring_rtf(),
+        ),
     ]
 }
 
