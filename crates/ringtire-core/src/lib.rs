@@ -8,9 +8,11 @@
 
 pub mod channel;
 pub mod ode;
+pub mod stopwatch;
 
 pub use channel::Channel;
 pub use ode::{AdaptiveError, DormandPrince45, OdeState, Rk4, System};
+pub use stopwatch::Stopwatch;
 
 /// 3-vector of `f64` (positions, velocities, forces).
 pub type Vec3 = nalgebra::Vector3<f64>;

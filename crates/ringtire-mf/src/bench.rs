@@ -1,20 +1,13 @@
 //! Speed figures for `ringtire bench`.
 
 use std::hint::black_box;
-use std::time::Instant;
+
+use ringtire_core::Stopwatch;
 
 use crate::{MagicFormula, MfInput};
 
 /// The MFeval sample MF 6.2 tyre (every term active), embedded so the benchmark needs no file.
 const BENCH_TIR: &str = include_str!("../../../data/tir/MagicFormula62_Paramerters.tir");
-
-/// CPU time consumed by the calling thread [s], where Linux reports it
-/// (`/proc/thread-self/schedstat`, ns on CPU).
-fn thread_cpu_s() -> Option<f64> {
-    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
-    Some(ns * 1e-9)
-}
 
 /// Full combined-slip evaluations (Fx, Fy, Mz, Mx, My with their combined-slip weights)
 /// per second on one core, over a sweep of load, slip, slip angle and camber, measured for
@@ -31,11 +24,10 @@ pub fn mf_evals_per_s() -> f64 {
                 .with_camber(-0.06 + 0.12 * f(29))
         })
         .collect();
-    let start = Instant::now();
-    let cpu0 = thread_cpu_s();
+    let clock = Stopwatch::start();
     let mut n = 0u64;
     let mut sink = 0.0;
-    while start.elapsed().as_secs_f64() < 1.5 {
+    while clock.wall() < 1.5 {
         for input in &inputs {
             let f = tyre.forces(black_box(input));
             sink += f.fx + f.fy + f.mz + f.mx + f.my;
@@ -43,10 +35,5 @@ pub fn mf_evals_per_s() -> f64 {
         n += inputs.len() as u64;
     }
     black_box(sink);
-    let wall = start.elapsed().as_secs_f64();
-    let seconds = match (cpu0, thread_cpu_s()) {
-        (Some(a), Some(b)) if b > a => b - a,
-        _ => wall,
-    };
-    n as f64 / seconds
+    n as f64 / clock.spent()
 }

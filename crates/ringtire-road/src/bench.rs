@@ -5,16 +5,12 @@ use std::hint::black_box;
 use std::path::Path;
 use std::time::Instant;
 
+use ringtire_core::Stopwatch;
+
 use crate::crg::parse;
 use crate::iso8608::Iso8608;
 use crate::obstacle::{Edge, Lateral, Obstacle, Section};
 use crate::{AnyRoad, CrgRoad, Flat, Layers, Road};
-
-/// CPU time of this thread [ns] from `/proc/thread-self/schedstat` (Linux), if readable.
-fn thread_cpu_ns() -> Option<f64> {
-    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    text.split_whitespace().next()?.parse().ok()
-}
 
 /// A cost measured both as wall-clock and as thread CPU time [ns per call].
 #[derive(Debug, Clone, Copy)]
@@ -26,13 +22,13 @@ pub struct Cost {
 }
 
 fn timed(f: impl FnOnce() -> f64) -> Cost {
-    let cpu0 = thread_cpu_ns();
-    let t0 = Instant::now();
+    let clock = Stopwatch::start();
     let wall_ns = f();
-    let wall_total = t0.elapsed().as_secs_f64() * 1e9;
-    let cpu_ns = match (cpu0, thread_cpu_ns()) {
-        (Some(a), Some(b)) if wall_total > 0.0 => wall_ns * (b - a) / wall_total,
-        _ => wall_ns,
+    let (wall, spent) = (clock.wall(), clock.spent());
+    let cpu_ns = if wall > 0.0 {
+        wall_ns * spent / wall
+    } else {
+        wall_ns
     };
     Cost { wall_ns, cpu_ns }
 }

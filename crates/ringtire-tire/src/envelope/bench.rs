@@ -4,8 +4,8 @@
 
 use super::{EnvelopeParams, RoadContact, WheelPose};
 use crate::{EffectivePlane, Rig, RigConfig, RigidRing, RingOverrides};
+use ringtire_core::Stopwatch;
 use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
-use std::time::Instant;
 
 /// The tire of the seed's validation, embedded so the benchmark needs no files.
 const TIR: &str = include_str!("../../../../data/tir/TNO_car205_60R15.tir");
@@ -18,13 +18,6 @@ const RUN_S: f64 = 0.6;
 
 /// The contact size handed to the cams is refreshed this often [s].
 const PATCH_REFRESH_S: f64 = 1e-3;
-
-/// CPU time of the calling thread [s] where Linux reports it.
-fn thread_cpu_s() -> Option<f64> {
-    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
-    Some(ns * 1e-9)
-}
 
 /// The seed's oblique cleat: 10 mm high, 20 mm long (length assumed, the seed gives
 /// only the height), at 43.5° to the axle, leading edge at x = 1 m.
@@ -61,10 +54,9 @@ pub fn rig_oblique_cleat_rtf() -> f64 {
     let steps = (RUN_S / STEP_S) as usize;
     let refresh = (PATCH_REFRESH_S / STEP_S).round().max(1.0) as usize;
 
-    let start = Instant::now();
-    let cpu0 = thread_cpu_s();
+    let clock = Stopwatch::start();
     let mut simulated = 0.0;
-    while start.elapsed().as_secs_f64() < 1.5 {
+    while clock.wall() < 1.5 {
         let mut rig =
             Rig::new(tire.clone(), fixed.clone(), EffectivePlane::level(0.0)).expect("rig");
         let mut contact =
@@ -86,10 +78,5 @@ pub fn rig_oblique_cleat_rtf() -> f64 {
         }
         simulated += rig.time();
     }
-    let wall = start.elapsed().as_secs_f64();
-    let seconds = match (cpu0, thread_cpu_s()) {
-        (Some(a), Some(b)) if b > a => b - a,
-        _ => wall,
-    };
-    simulated / seconds
+    simulated / clock.spent()
 }
