@@ -66,13 +66,15 @@ pub fn vehicle_mf_rtf() -> f64 {
     simulated / seconds
 }
 
-/// Step of the rigid-ring benchmark [s]: the explicit tire-state update is stable with the
-/// ring's belt and contact modes up to about 0.2 ms (diverges at 0.5 ms).
-const RING_STEP_S: f64 = 2e-4;
+/// Step of the rigid-ring benchmark [s]: the fixed-axle rig's RK4 step
+/// (`docs/rigid-ring.md` §5); the vehicle integrates each tire's state and rim spin with RK4
+/// over its step, and halving it changes a step steer and hard braking by < 0.2 % RMS
+/// (`tests/ring_step.rs`).
+const RING_STEP_S: f64 = 1e-3;
 
 /// Real-time factor of the default vehicle on four rigid-ring tires (TNO 205/60R15) with
 /// the 3D tandem-cam enveloping model on every wheel, on the ISO 8608 "bad asphalt" road
-/// (class C), 80 km/h held, light steer, step 0.2 ms, 1 s runs repeated for about 1.5 s;
+/// (class C), 80 km/h held, light steer, step 1 ms, 1 s runs repeated for about 1.5 s;
 /// simulated s per CPU s of the measuring thread (else per wall s).
 pub fn vehicle_ring_rtf() -> f64 {
     use ringtire_road::iso8608::Iso8608;

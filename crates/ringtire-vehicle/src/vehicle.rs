@@ -16,7 +16,9 @@
 //!
 //! Integration (see `docs/vehicle.md`): one force evaluation per step, symplectic
 //! (semi-implicit) Euler for the mechanical states, linearly implicit wheel spin with
-//! the Moreau brake rule, exact exponential updates of the first-order lags.
+//! the Moreau brake rule, exact exponential updates of the first-order lags. A tire with
+//! a state (rigid ring) is advanced with its rim spin by RK4 over the step, as on the
+//! fixed-axle rig, and the chassis moves under its mean wrench over the step.
 
 #![allow(non_snake_case)]
 // frame-explicit names (p_EC_E, q_EB), design.md §3
@@ -31,8 +33,9 @@ use crate::steering::{road_wheel_angles, wheel_rate_gain};
 use crate::suspension::{anti_roll_bar, elastic_force, kinematics, spring_preload};
 use nalgebra::{SMatrix, SVector, UnitQuaternion};
 use ringtire_control::Measurements;
-use ringtire_core::{Channel, OdeState, Rot3, Vec3};
+use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
 use ringtire_tire::{EffectivePlane, Tire, TireInput, TireOutput};
+use std::cell::Cell;
 
 /// Gravitational acceleration [m/s²].
 pub const GRAVITY: f64 = 9.81;
@@ -141,7 +144,9 @@ pub struct Vehicle<T: Tire> {
     corners: [Corner; 4],
     state: ChassisState,
     tire_state: [T::State; 4],
-    tire_rate: [T::State; 4],
+    held: [HeldWheel; 4],
+    locked: [bool; 4],
+    integrator: Rk4,
     spin_stiffness: [f64; 4],
     spin_stiffness_age: [u32; 4],
     gearbox: Gearbox,
@@ -157,6 +162,101 @@ pub struct Vehicle<T: Tire> {
     lifted: [bool; 4],
     warnings: Vec<String>,
     scratch: Vec<f64>,
+}
+
+/// What one wheel's tire-and-spin integration holds over a vehicle step: the tire input
+/// at the start of the step (the axle moves on with its velocity within the step), the
+/// drive torque and the brake capacity [N m].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct HeldWheel {
+    input: TireInput,
+    drive: f64,
+    capacity: f64,
+}
+
+/// One wheel's tire state and rim spin ω (packed last) as an ODE over a vehicle step, the
+/// way the fixed-axle rig integrates them: the axle moves at its start-of-step velocity
+/// (position p + τ·v, orientation and road plane held), the wind-up spring and the road act
+/// on the rim through the tire's spin moment, the brake is a friction torque opposing the
+/// spin, and a locked rim stays at ω = 0.
+struct WheelSystem<'a, T: Tire> {
+    tire: &'a T,
+    held: HeldWheel,
+    inertia: f64,
+    locked: bool,
+    /// Stage counter and RK4-weighted sums of the hub force, moment (E) and the tire's
+    /// spin torque over the stages of one step.
+    stage: Cell<usize>,
+    mean: Cell<(Vec3, Vec3, f64)>,
+}
+
+/// RK4 stage weights (Hairer, Nørsett & Wanner 1993, Table II.1.2).
+const RK4_WEIGHTS: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
+
+/// The mean wrench of one wheel over a step, as the chassis sees it: hub force and
+/// moment in E [N, N m], total spin torque on the rim (tire + drive + brake) [N m] and
+/// the mean brake torque [N m].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct HubWrench {
+    force: Vec3,
+    moment: Vec3,
+    spin: f64,
+    brake: f64,
+}
+
+impl<T: Tire> WheelSystem<'_, T> {
+    fn input_at(&self, tau: f64, omega: f64) -> TireInput {
+        let input = self.held.input;
+        TireInput {
+            p_EC_E: input.p_EC_E + tau * input.v_EC_E,
+            omega_rim: if self.locked { 0.0 } else { omega },
+            ..input
+        }
+    }
+
+    /// Spin torque on the rim from the tire and the drive (brake excluded) [N m].
+    fn spin_torque(&self, state: &T::State, input: &TireInput) -> f64 {
+        let out = self.tire.evaluate(state, input).1;
+        out.m_hub_E.dot(&(input.r_EC * Vec3::y())) + self.held.drive
+    }
+}
+
+impl<T: Tire> System for WheelSystem<'_, T> {
+    fn len(&self) -> usize {
+        <T::State as OdeState>::LEN + 1
+    }
+
+    fn derivative(&self, tau: f64, y: &[f64], dy: &mut [f64]) {
+        let n = <T::State as OdeState>::LEN;
+        let input = self.input_at(tau, y[n]);
+        let state = T::State::unpack(&y[..n]);
+        let (rate, out) = self.tire.evaluate(&state, &input);
+        rate.pack(&mut dy[..n]);
+        let t_tire = out.m_hub_E.dot(&(input.r_EC * Vec3::y()));
+        let k = self.stage.get();
+        let w = RK4_WEIGHTS[k % 4];
+        let (f, m, t) = self.mean.get();
+        self.mean
+            .set((f + w * out.f_hub_E, m + w * out.m_hub_E, t + w * t_tire));
+        self.stage.set(k + 1);
+        dy[n] = if self.locked {
+            0.0
+        } else {
+            let omega = input.omega_rim;
+            let brake = -self.held.capacity * omega.signum() * f64::from(omega != 0.0);
+            (t_tire + self.held.drive + brake) / self.inertia
+        };
+    }
+}
+
+/// Brake torque of a wheel whose spin is integrated with its tire (the rig's rule): the
+/// torque holding a locked rim (within the capacity), else the capacity opposing the spin.
+fn ring_brake_torque(locked: bool, capacity: f64, other: f64, omega: f64) -> f64 {
+    if locked {
+        (-other).clamp(-capacity, capacity)
+    } else {
+        -capacity * omega.signum() * f64::from(omega != 0.0)
+    }
 }
 
 fn skew(r: &Vec3) -> SMatrix<f64, 3, 3> {
@@ -235,7 +335,21 @@ impl<T: Tire> Vehicle<T> {
                 compliance_force: [Vec3::zeros(); 4],
             },
             tire_state: [T::State::default(); 4],
-            tire_rate: [T::State::default(); 4],
+            held: [HeldWheel {
+                input: TireInput {
+                    p_EC_E: Vec3::zeros(),
+                    v_EC_E: Vec3::zeros(),
+                    r_EC: Rot3::identity(),
+                    w_EC_E: Vec3::zeros(),
+                    omega_rim: 0.0,
+                    plane: EffectivePlane::level(0.0),
+                    pressure: 0.0,
+                },
+                drive: 0.0,
+                capacity: 0.0,
+            }; 4],
+            locked: [false; 4],
+            integrator: Rk4::new(n_tire + 1),
             spin_stiffness: [0.0; 4],
             spin_stiffness_age: [u32::MAX; 4],
             gearbox: Gearbox {
@@ -263,11 +377,11 @@ impl<T: Tire> Vehicle<T> {
             last_yaw: init.yaw,
             lifted: [false; 4],
             warnings: Vec::new(),
-            scratch: vec![0.0; 2 * n_tire],
+            scratch: vec![0.0; n_tire + 1],
         };
         v.gearbox = Gearbox::for_speed(&v.params.driveline, init.speed, 0.2);
         v.settle(init, planes, &wheel_load)?;
-        let eval = v.evaluate(planes, 1e-3);
+        let eval = v.evaluate(planes, 1e-3, None);
         v.sample = eval;
         v.sample_state = v.state;
         Ok(v)
@@ -451,7 +565,12 @@ impl<T: Tire> Vehicle<T> {
     }
 
     /// One evaluation of all forces and accelerations at the current state.
-    fn evaluate(&mut self, planes: &[EffectivePlane; 4], h: f64) -> Evaluation {
+    fn evaluate(
+        &mut self,
+        planes: &[EffectivePlane; 4],
+        h: f64,
+        hub: Option<&[HubWrench; 4]>,
+    ) -> Evaluation {
         let st = self.state;
         let p = &self.params;
         let kins: [crate::suspension::CornerKinematics; 4] =
@@ -503,59 +622,78 @@ impl<T: Tire> Vehicle<T> {
             anti_roll_bar(&p.rear, st.travel[2], st.travel[3]),
         );
         let arb = [arb_f.0, arb_f.1, arb_r.0, arb_r.1];
+        let stateful = <T::State as OdeState>::LEN > 0;
         for i in 0..4 {
             let c = self.corners[i];
             let kin = kins[i];
             let input =
                 self.tire_input_with(i, &st, planes[i], steer_rate, steer[i], camber[i], &kin);
-            let (rate, out) = self.tire.evaluate(&self.tire_state[i], &input);
-            self.tire_rate[i] = rate;
+            let out = match hub {
+                Some(_) => self.sample.tire[i],
+                None => self.tire.evaluate(&self.tire_state[i], &input).1,
+            };
             let spin_axis = input.r_EC * Vec3::y();
             let t_tire = out.m_hub_E.dot(&spin_axis);
-            // Spin stiffness ∂T/∂ω by a one-sided difference (for the implicit spin update),
-            // refreshed every step while the tire is braked or slips (|κ| > 2 %), else
-            // every SPIN_STIFFNESS_REFRESH steps (it then changes only with speed and load).
-            let nonlinear = out.contact.kappa.abs() > 0.02 || st.brake_pressure[i] > 1e4;
-            if nonlinear || self.spin_stiffness_age[i] >= SPIN_STIFFNESS_REFRESH {
-                let d_omega = 1e-3 * st.spin[i].abs().max(1.0);
-                let perturbed = TireInput {
-                    omega_rim: st.spin[i] + d_omega,
-                    ..input
-                };
-                let t_perturbed = self
-                    .tire
-                    .evaluate(&self.tire_state[i], &perturbed)
-                    .1
-                    .m_hub_E
-                    .dot(&spin_axis);
-                self.spin_stiffness[i] = ((t_perturbed - t_tire) / d_omega).min(0.0);
-                self.spin_stiffness_age[i] = 0;
-            } else {
-                self.spin_stiffness_age[i] += 1;
-            }
-            let stiffness = self.spin_stiffness[i];
-            let i_eff = c.spin_inertia - h * stiffness;
             let t_d = if i < 2 { t_drive } else { 0.0 };
             let gain = if i < 2 {
                 p.brakes.front_gain
             } else {
                 p.brakes.rear_gain
             };
-            let t_b = brake_torque(
-                gain * st.brake_pressure[i],
-                t_tire + t_d,
-                st.spin[i],
-                i_eff,
-                h,
-            );
+            let capacity = gain * st.brake_pressure[i];
+            let (t_b, i_eff) = if stateful {
+                // The spin is integrated with the tire state in `step` (RK4); the brake is
+                // the rig's friction rule with the lock decided after each step.
+                self.held[i] = HeldWheel {
+                    input,
+                    drive: t_d,
+                    capacity,
+                };
+                let t_b = ring_brake_torque(self.locked[i], capacity, t_tire + t_d, st.spin[i]);
+                (t_b, c.spin_inertia)
+            } else {
+                // Spin stiffness ∂T/∂ω by a one-sided difference (for the implicit spin
+                // update), refreshed every step while the tire is braked or slips
+                // (|κ| > 2 %), else every SPIN_STIFFNESS_REFRESH steps (it then changes
+                // only with speed and load).
+                let nonlinear = out.contact.kappa.abs() > 0.02 || st.brake_pressure[i] > 1e4;
+                if nonlinear || self.spin_stiffness_age[i] >= SPIN_STIFFNESS_REFRESH {
+                    let d_omega = 1e-3 * st.spin[i].abs().max(1.0);
+                    let perturbed = TireInput {
+                        omega_rim: st.spin[i] + d_omega,
+                        ..input
+                    };
+                    let t_perturbed = self
+                        .tire
+                        .evaluate(&self.tire_state[i], &perturbed)
+                        .1
+                        .m_hub_E
+                        .dot(&spin_axis);
+                    self.spin_stiffness[i] = ((t_perturbed - t_tire) / d_omega).min(0.0);
+                    self.spin_stiffness_age[i] = 0;
+                } else {
+                    self.spin_stiffness_age[i] += 1;
+                }
+                let i_eff = c.spin_inertia - h * self.spin_stiffness[i];
+                (
+                    brake_torque(capacity, t_tire + t_d, st.spin[i], i_eff, h),
+                    i_eff,
+                )
+            };
             ev.spin_accel[i] = (t_tire + t_d + t_b) / i_eff;
             ev.drive[i] = t_d;
             ev.brake[i] = t_b;
             ev.tire[i] = out;
             // Kane's equations: hub wrench on the unsprung point mass and the carrier.
-            let f_B = r_BE * out.f_hub_E;
-            let spin_axis_B = r_BE * spin_axis;
-            let m_B = r_BE * out.m_hub_E - (t_tire + t_b + t_d) * spin_axis_B;
+            let (f_hub, m_carrier) = match hub {
+                Some(w) => {
+                    ev.brake[i] = w[i].brake;
+                    (w[i].force, w[i].moment - w[i].spin * spin_axis)
+                }
+                None => (out.f_hub_E, out.m_hub_E - (t_tire + t_b + t_d) * spin_axis),
+            };
+            let f_B = r_BE * f_hub;
+            let m_B = r_BE * m_carrier;
             let (r, e) = (kin.r, kin.dr_ds);
             let ci = st.w_B.cross(&st.w_B.cross(&r)) + 2.0 * st.w_B.cross(&(e * st.travel_rate[i]));
             let mi = c.mass;
@@ -603,7 +741,9 @@ impl<T: Tire> Vehicle<T> {
     /// `planes` (FL, FR, RL, RR; e.g. from the enveloping model at [`Self::wheel_centres`]).
     ///
     /// After the step, [`Self::sample`] reports the evaluation made at the start of the
-    /// step, at [`Self::sample_time`] (outputs y_n = g(x_n, u_n)).
+    /// step, at [`Self::sample_time`] (outputs y_n = g(x_n, u_n)); with a tire that has a
+    /// state (rigid ring) its accelerations are those applied over the step, from the
+    /// wheels' mean wrench (`docs/vehicle.md`, integration).
     pub fn step(
         &mut self,
         h: f64,
@@ -630,10 +770,18 @@ impl<T: Tire> Vehicle<T> {
         } else {
             0.0
         };
-        let ev = self.evaluate(planes, h);
+        let mut ev = self.evaluate(planes, h, None);
         self.sample = ev;
         self.sample_state = self.state;
         self.sample_time = self.time;
+        let n = <T::State as OdeState>::LEN;
+        if n > 0 {
+            // Tire states with the rim spins: RK4 over the step, one wheel at a time; the
+            // chassis then moves under the wheels' mean wrench over the step.
+            let hub: [HubWrench; 4] = std::array::from_fn(|i| self.advance_wheel(i, h));
+            ev = self.evaluate(planes, h, Some(&hub));
+            self.sample = ev;
+        }
         let st = &mut self.state;
         // Symplectic Euler: velocities first, positions with the new velocities.
         st.v_B += h * ev.body_accel;
@@ -641,7 +789,11 @@ impl<T: Tire> Vehicle<T> {
         for i in 0..4 {
             st.travel_rate[i] += h * ev.travel_accel[i];
             st.travel[i] += h * st.travel_rate[i];
-            st.spin[i] += h * ev.spin_accel[i];
+        }
+        if n == 0 {
+            for i in 0..4 {
+                st.spin[i] += h * ev.spin_accel[i];
+            }
         }
         st.p_E += h * (st.q_EB * st.v_B);
         st.q_EB = UnitQuaternion::new_normalize(
@@ -663,19 +815,6 @@ impl<T: Tire> Vehicle<T> {
                 lag_update(f.y, c.fy, tau, h),
                 lag_update(f.z, c.mz, tau, h),
             );
-        }
-        // Tire states: explicit Euler with the rates of the same evaluation.
-        let n = <T::State as OdeState>::LEN;
-        if n > 0 {
-            for i in 0..4 {
-                let (x, dx) = self.scratch.split_at_mut(n);
-                self.tire_state[i].pack(x);
-                self.tire_rate[i].pack(dx);
-                for k in 0..n {
-                    x[k] += h * dx[k];
-                }
-                self.tire_state[i] = T::State::unpack(x);
-            }
         }
         self.time += h;
         let speed = self.measurements().speed;
@@ -706,6 +845,63 @@ impl<T: Tire> Vehicle<T> {
         }
         self.last_yaw = yaw;
         self.check_finite()
+    }
+
+    /// Advance wheel `i`'s tire state and rim spin over `h` (RK4 on [`WheelSystem`]), then
+    /// lock or release the brake as the fixed-axle rig does: a rim whose spin crosses zero
+    /// (or would within a step of full brake deceleration) is held at exactly ω = 0 while
+    /// the torque needed to hold it stays within the brake's capacity.
+    fn advance_wheel(&mut self, i: usize, h: f64) -> HubWrench {
+        let n = <T::State as OdeState>::LEN;
+        let mut wheel = WheelSystem {
+            tire: &self.tire,
+            held: self.held[i],
+            inertia: self.corners[i].spin_inertia,
+            locked: self.locked[i],
+            stage: Cell::new(0),
+            mean: Cell::new((Vec3::zeros(), Vec3::zeros(), 0.0)),
+        };
+        let before = if wheel.locked {
+            0.0
+        } else {
+            self.state.spin[i]
+        };
+        let y = &mut self.scratch;
+        self.tire_state[i].pack(&mut y[..n]);
+        y[n] = before;
+        self.integrator.step(&wheel, 0.0, h, y);
+        let state = T::State::unpack(&y[..n]);
+        let capacity = wheel.held.capacity;
+        let mut omega = if wheel.locked { 0.0 } else { y[n] };
+        let holding = |w: &WheelSystem<'_, T>| {
+            let input = w.input_at(h, 0.0);
+            w.spin_torque(&state, &input).abs() <= capacity
+        };
+        if wheel.locked {
+            wheel.locked = capacity > 0.0 && holding(&wheel);
+        } else if capacity > 0.0
+            && (omega * before <= 0.0 || omega.abs() < capacity * h / wheel.inertia)
+        {
+            wheel.locked = true;
+            if holding(&wheel) {
+                omega = 0.0;
+            } else {
+                wheel.locked = false;
+            }
+        }
+        self.locked[i] = wheel.locked;
+        self.tire_state[i] = state;
+        self.state.spin[i] = omega;
+        // The rim's angular impulse over the step fixes the mean brake torque (the lock
+        // included); the tire's wrench is the RK4-weighted mean of its stages.
+        let (force, moment, t_tire) = wheel.mean.get();
+        let spin = wheel.inertia * (omega - before) / h;
+        HubWrench {
+            force,
+            moment,
+            spin,
+            brake: spin - t_tire - wheel.held.drive,
+        }
     }
 
     fn check_finite(&self) -> Result<(), VehicleError> {
@@ -748,7 +944,7 @@ impl<T: Tire> Vehicle<T> {
         &mut self,
         planes: &[EffectivePlane; 4],
     ) -> (f64, f64, [f64; 4]) {
-        let ev = self.evaluate(planes, 1e-3);
+        let ev = self.evaluate(planes, 1e-3, None);
         let a_E = self.state.q_EB * (ev.body_accel + self.state.w_B.cross(&self.state.v_B));
         (a_E.z, ev.body_ang_accel.y, ev.travel_accel)
     }

@@ -1,0 +1,204 @@
+//! The vehicle on four rigid-ring tires at its 1 ms step (`docs/vehicle.md`, integration):
+//! halving the step changes the response by < 1 % RMS, a locked wheel stays locked, and a
+//! rough-road run with the 3D enveloping model stays finite.
+
+mod common;
+
+use common::{channel, default_file, flat};
+use ringtire_tire::envelope::{EnvelopeParams, RoadContact, WheelPose};
+use ringtire_tire::{RigidRing, RingOverrides};
+use ringtire_vehicle::{Controls, InitialConditions, Vehicle};
+
+/// The vehicle step for rigid-ring tires [s] (the fixed-axle rig's step, `docs/rigid-ring.md` §5).
+const STEP_S: f64 = 1e-3;
+
+fn ring_tire() -> (RigidRing, EnvelopeParams) {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/tir/TNO_car205_60R15.tir"
+    );
+    let mf = ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).expect("TNO .tir");
+    let cams = EnvelopeParams::from_tir(mf.params()).expect("cams");
+    (
+        RigidRing::new(mf, &RingOverrides::default()).expect("ring"),
+        cams,
+    )
+}
+
+fn ring_vehicle(speed: f64) -> Vehicle<RigidRing> {
+    let params = default_file().to_params().unwrap();
+    let init = InitialConditions {
+        speed,
+        ..Default::default()
+    };
+    Vehicle::new(params, ring_tire().0, init, &flat()).unwrap()
+}
+
+/// Channels `names` sampled at every step of a `duration` run at step `h` with the
+/// controls `controls(t)`, decimated to one sample per `every` steps.
+fn run(
+    h: f64,
+    every: usize,
+    duration: f64,
+    names: &[&str],
+    controls: impl Fn(f64) -> Controls,
+) -> Vec<Vec<f64>> {
+    let mut v = ring_vehicle(80.0 / 3.6);
+    let idx: Vec<usize> = names.iter().map(|n| channel(&v, n)).collect();
+    let mut buf = vec![0.0; v.channels().len()];
+    let mut out = vec![Vec::new(); names.len()];
+    let steps = (duration / h).round() as usize;
+    for k in 0..steps {
+        let c = controls(v.time());
+        v.step(h, &c, &flat()).expect("finite run");
+        if k % every == 0 {
+            v.sample(&mut buf);
+            for (o, &j) in out.iter_mut().zip(&idx) {
+                o.push(buf[j]);
+            }
+        }
+    }
+    out
+}
+
+/// RMS of the difference of `a` and `b` relative to the RMS of `b`.
+fn relative_rms(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len()) as f64;
+    let diff: f64 = a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / n;
+    let norm: f64 = b.iter().map(|y| y * y).sum::<f64>() / n;
+    (diff / norm).sqrt()
+}
+
+/// Step steer: 40° at the steering wheel in 0.15 s from 0.5 s, 80 km/h coasting; the
+/// lateral acceleration goes to ≈ 4 m/s² through the yaw and roll transient.
+fn step_steer(t: f64) -> Controls {
+    let ramp = ((t - 0.5) / 0.15).clamp(0.0, 1.0);
+    Controls {
+        steering_wheel_angle: 40f64.to_radians() * ramp,
+        ..Default::default()
+    }
+}
+
+const RESPONSE: [&str; 5] = ["ay", "fz_fl", "fz_fr", "fz_rl", "fz_rr"];
+
+#[test]
+fn halving_the_step_changes_a_step_steer_by_less_than_one_percent_rms() {
+    let coarse = run(STEP_S, 1, 2.5, &RESPONSE, step_steer);
+    let fine = run(0.5 * STEP_S, 2, 2.5, &RESPONSE, step_steer);
+    let ay_peak = coarse[0].iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    assert!(
+        ay_peak > 3.0,
+        "the maneuver is a real step steer: ay {ay_peak}"
+    );
+    for (name, (c, f)) in RESPONSE.iter().zip(coarse.iter().zip(&fine)) {
+        let e = relative_rms(c, f);
+        eprintln!("{name}: {:.3e} RMS", e);
+        assert!(
+            e < 0.01,
+            "{name}: halving the step changes it by {e:.4} RMS"
+        );
+    }
+}
+
+/// Straight braking from 80 km/h with 150 bar in 0.15 s from 0.3 s (all four wheels lock).
+fn hard_brake(t: f64) -> Controls {
+    Controls::default().with_brake(150e5 * ((t - 0.3) / 0.15).clamp(0.0, 1.0))
+}
+
+#[test]
+fn halving_the_step_changes_hard_braking_by_less_than_one_percent_rms() {
+    let names = ["ax", "fz_fl", "fz_fr", "fz_rl", "fz_rr"];
+    let coarse = run(STEP_S, 1, 1.5, &names, hard_brake);
+    let fine = run(0.5 * STEP_S, 2, 1.5, &names, hard_brake);
+    for (name, (c, f)) in names.iter().zip(coarse.iter().zip(&fine)) {
+        let e = relative_rms(c, f);
+        eprintln!("{name}: {:.3e} RMS", e);
+        assert!(
+            e < 0.01,
+            "{name}: halving the step changes it by {e:.4} RMS"
+        );
+    }
+}
+
+#[test]
+fn a_braked_wheel_stops_and_stays_stopped() {
+    let mut v = ring_vehicle(60.0 / 3.6);
+    let mut stopped_at = [None; 4];
+    for k in 0..(2.0 / STEP_S) as usize {
+        let c = hard_brake(v.time());
+        v.step(STEP_S, &c, &flat()).expect("finite run");
+        for (i, s) in v.measurements().wheel_spin.iter().enumerate() {
+            match stopped_at[i] {
+                None if *s == 0.0 => stopped_at[i] = Some(k),
+                Some(_) => assert_eq!(*s, 0.0, "wheel {i} restarted at step {k}"),
+                None => assert!(*s > -1e-9, "wheel {i} spins backward: {s}"),
+            }
+        }
+    }
+    for (i, at) in stopped_at.iter().enumerate() {
+        let at = at.unwrap_or_else(|| panic!("wheel {i} never locked"));
+        // The pressure reaches its peak at 0.45 s; the wheels lock well before 1 s.
+        assert!(
+            (at as f64) * STEP_S < 1.0,
+            "wheel {i} locked late, step {at}"
+        );
+    }
+    // Sliding on locked wheels decelerates the car at about the tire's friction.
+    let ax = v.measurements().longitudinal_acceleration;
+    assert!(ax < -6.0, "locked-wheel deceleration {ax}");
+}
+
+#[test]
+fn a_rough_road_run_with_enveloping_stays_finite() {
+    use ringtire_road::iso8608::Iso8608;
+    let (tire, cams) = ring_tire();
+    let params = default_file().to_params().unwrap();
+    let init = InitialConditions {
+        speed: 80.0 / 3.6,
+        ..Default::default()
+    };
+    let mut v = Vehicle::new(params, tire, init, &flat()).unwrap();
+    let road = Iso8608::bad_asphalt(1).generate();
+    let mut contacts: Vec<RoadContact> = v
+        .tire_outputs()
+        .iter()
+        .map(|o| RoadContact::enveloping(cams, o.contact.b).expect("enveloper"))
+        .collect();
+    let mut planes = flat();
+    let controls = Controls {
+        steering_wheel_angle: 0.1,
+        throttle: 0.15,
+        ..Default::default()
+    };
+    let static_fz: f64 = v.tire_outputs().iter().map(|o| o.contact.fz).sum::<f64>() / 4.0;
+    let mut fz_max = 0.0f64;
+    for _ in 0..(3.0 / STEP_S) as usize {
+        let inputs = v.tire_inputs(&planes);
+        let outputs = v.tire_outputs();
+        for i in 0..4 {
+            let pose = WheelPose {
+                p_EC_E: inputs[i].p_EC_E,
+                v_EC_E: inputs[i].v_EC_E,
+                r_EC: inputs[i].r_EC,
+            };
+            planes[i] = contacts[i].plane(&road, &pose, outputs[i].contact.a, outputs[i].contact.b);
+        }
+        v.step(STEP_S, &controls, &planes).expect("finite run");
+        for o in v.tire_outputs() {
+            assert!(o.contact.fz.is_finite() && o.contact.fz >= 0.0);
+            assert!(o.f_hub_E.iter().all(|f| f.is_finite()));
+            fz_max = fz_max.max(o.contact.fz);
+        }
+    }
+    // Class C at 80 km/h excites the wheel loads, but no more than ~3× static.
+    assert!(
+        fz_max < 3.0 * static_fz,
+        "peak load {fz_max} vs static {static_fz}"
+    );
+    assert!(
+        fz_max > 1.05 * static_fz,
+        "the road excites the wheels: {fz_max}"
+    );
+    let speed = v.measurements().speed;
+    assert!((speed - 80.0 / 3.6).abs() < 3.0, "speed {speed}");
+}
