@@ -188,6 +188,19 @@ struct WheelSystem<'a, T: Tire> {
     /// spin torque over the stages of one step.
     stage: Cell<usize>,
     mean: Cell<(Vec3, Vec3, f64)>,
+    start: Cell<TireOutput>,
+}
+
+/// Where [`Vehicle::evaluate`] takes the hub wrenches from.
+#[derive(Debug, Clone, Copy)]
+enum Hub<'a> {
+    /// Evaluate the tires at the current state.
+    Evaluate,
+    /// Only set up the wheels' held inputs (the tires are evaluated in `advance_wheel`;
+    /// the accelerations of this evaluation are discarded).
+    Deferred,
+    /// The wheels' mean wrenches over the step (outputs from the last sample).
+    Mean(&'a [HubWrench; 4]),
 }
 
 /// RK4 stage weights (Hairer, Nørsett & Wanner 1993, Table II.1.2).
@@ -234,6 +247,9 @@ impl<T: Tire> System for WheelSystem<'_, T> {
         rate.pack(&mut dy[..n]);
         let t_tire = out.m_hub_E.dot(&(input.r_EC * Vec3::y()));
         let k = self.stage.get();
+        if k == 0 {
+            self.start.set(out);
+        }
         let w = RK4_WEIGHTS[k % 4];
         let (f, m, t) = self.mean.get();
         self.mean
@@ -381,7 +397,7 @@ impl<T: Tire> Vehicle<T> {
         };
         v.gearbox = Gearbox::for_speed(&v.params.driveline, init.speed, 0.2);
         v.settle(init, planes, &wheel_load)?;
-        let eval = v.evaluate(planes, 1e-3, None);
+        let eval = v.evaluate(planes, 1e-3, Hub::Evaluate);
         v.sample = eval;
         v.sample_state = v.state;
         Ok(v)
@@ -565,12 +581,7 @@ impl<T: Tire> Vehicle<T> {
     }
 
     /// One evaluation of all forces and accelerations at the current state.
-    fn evaluate(
-        &mut self,
-        planes: &[EffectivePlane; 4],
-        h: f64,
-        hub: Option<&[HubWrench; 4]>,
-    ) -> Evaluation {
+    fn evaluate(&mut self, planes: &[EffectivePlane; 4], h: f64, hub: Hub<'_>) -> Evaluation {
         let st = self.state;
         let p = &self.params;
         let kins: [crate::suspension::CornerKinematics; 4] =
@@ -629,8 +640,9 @@ impl<T: Tire> Vehicle<T> {
             let input =
                 self.tire_input_with(i, &st, planes[i], steer_rate, steer[i], camber[i], &kin);
             let out = match hub {
-                Some(_) => self.sample.tire[i],
-                None => self.tire.evaluate(&self.tire_state[i], &input).1,
+                Hub::Evaluate => self.tire.evaluate(&self.tire_state[i], &input).1,
+                Hub::Deferred => TireOutput::default(),
+                Hub::Mean(_) => self.sample.tire[i],
             };
             let spin_axis = input.r_EC * Vec3::y();
             let t_tire = out.m_hub_E.dot(&spin_axis);
@@ -686,11 +698,11 @@ impl<T: Tire> Vehicle<T> {
             ev.tire[i] = out;
             // Kane's equations: hub wrench on the unsprung point mass and the carrier.
             let (f_hub, m_carrier) = match hub {
-                Some(w) => {
+                Hub::Mean(w) => {
                     ev.brake[i] = w[i].brake;
                     (w[i].force, w[i].moment - w[i].spin * spin_axis)
                 }
-                None => (out.f_hub_E, out.m_hub_E - (t_tire + t_b + t_d) * spin_axis),
+                _ => (out.f_hub_E, out.m_hub_E - (t_tire + t_b + t_d) * spin_axis),
             };
             let f_B = r_BE * f_hub;
             let m_B = r_BE * m_carrier;
@@ -770,16 +782,17 @@ impl<T: Tire> Vehicle<T> {
         } else {
             0.0
         };
-        let mut ev = self.evaluate(planes, h, None);
+        let n = <T::State as OdeState>::LEN;
+        let mut ev = self.evaluate(planes, h, if n > 0 { Hub::Deferred } else { Hub::Evaluate });
         self.sample = ev;
         self.sample_state = self.state;
         self.sample_time = self.time;
-        let n = <T::State as OdeState>::LEN;
         if n > 0 {
-            // Tire states with the rim spins: RK4 over the step, one wheel at a time; the
-            // chassis then moves under the wheels' mean wrench over the step.
+            // Tire states with the rim spins: RK4 over the step, one wheel at a time (its
+            // first stage gives the start-of-step outputs); the chassis then moves under
+            // the wheels' mean wrench over the step.
             let hub: [HubWrench; 4] = std::array::from_fn(|i| self.advance_wheel(i, h));
-            ev = self.evaluate(planes, h, Some(&hub));
+            ev = self.evaluate(planes, h, Hub::Mean(&hub));
             self.sample = ev;
         }
         let st = &mut self.state;
@@ -860,6 +873,7 @@ impl<T: Tire> Vehicle<T> {
             locked: self.locked[i],
             stage: Cell::new(0),
             mean: Cell::new((Vec3::zeros(), Vec3::zeros(), 0.0)),
+            start: Cell::new(TireOutput::default()),
         };
         let before = if wheel.locked {
             0.0
@@ -896,6 +910,7 @@ impl<T: Tire> Vehicle<T> {
         // included); the tire's wrench is the RK4-weighted mean of its stages.
         let (force, moment, t_tire) = wheel.mean.get();
         let spin = wheel.inertia * (omega - before) / h;
+        self.sample.tire[i] = wheel.start.get();
         HubWrench {
             force,
             moment,
@@ -944,7 +959,7 @@ impl<T: Tire> Vehicle<T> {
         &mut self,
         planes: &[EffectivePlane; 4],
     ) -> (f64, f64, [f64; 4]) {
-        let ev = self.evaluate(planes, 1e-3, None);
+        let ev = self.evaluate(planes, 1e-3, Hub::Evaluate);
         let a_E = self.state.q_EB * (ev.body_accel + self.state.w_B.cross(&self.state.v_B));
         (a_E.z, ev.body_ang_accel.y, ev.travel_accel)
     }
