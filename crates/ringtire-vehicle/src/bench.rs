@@ -1,8 +1,8 @@
 //! Speed figures for `ringtire bench`.
 
 use crate::{InitialConditions, Maneuver, ManeuverConfig, Vehicle, VehicleFile};
+use ringtire_core::Stopwatch;
 use ringtire_tire::{EffectivePlane, MfSteady};
-use std::time::Instant;
 
 /// The default vehicle and tire, embedded so the benchmark needs no files.
 const VEHICLE: &str = include_str!("../../../data/vehicles/b_class_hatchback.toml");
@@ -21,13 +21,6 @@ stop_when_stopped = false
 /// validation tests pass unchanged at this step, `docs/validation/vehicle.md`).
 const STEP_S: f64 = 0.005;
 
-/// CPU time of the calling thread [s] where Linux reports it.
-fn thread_cpu_s() -> Option<f64> {
-    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
-    Some(ns * 1e-9)
-}
-
 /// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of the
 /// default vehicle on four steady-state MF tires (TNO 205/60R15) on a flat road, one core,
 /// step 5 ms, over a 10 s sine-steer maneuver repeated for about 1.5 s.
@@ -44,10 +37,9 @@ pub fn vehicle_mf_rtf() -> f64 {
         speed: 80.0 / 3.6,
         ..Default::default()
     };
-    let start = Instant::now();
-    let cpu0 = thread_cpu_s();
+    let clock = Stopwatch::start();
     let mut simulated = 0.0;
-    while start.elapsed().as_secs_f64() < 1.5 {
+    while clock.wall() < 1.5 {
         let mut v =
             Vehicle::new(params.clone(), tire.clone(), init, &planes).expect("vehicle builds");
         let mut driver =
@@ -58,12 +50,7 @@ pub fn vehicle_mf_rtf() -> f64 {
         }
         simulated += v.time();
     }
-    let wall = start.elapsed().as_secs_f64();
-    let seconds = match (cpu0, thread_cpu_s()) {
-        (Some(a), Some(b)) if b > a => b - a,
-        _ => wall,
-    };
-    simulated / seconds
+    simulated / clock.spent()
 }
 
 /// Step of the rigid-ring benchmark [s]: the fixed-axle rig's RK4 step
@@ -98,10 +85,9 @@ pub fn vehicle_ring_rtf() -> f64 {
         throttle: 0.15,
         ..Default::default()
     };
-    let start = Instant::now();
-    let cpu0 = thread_cpu_s();
+    let clock = Stopwatch::start();
     let mut simulated = 0.0;
-    while start.elapsed().as_secs_f64() < 1.5 {
+    while clock.wall() < 1.5 {
         let mut v =
             Vehicle::new(params.clone(), tire.clone(), init, &flat).expect("vehicle builds");
         let mut contacts: Vec<RoadContact> = v
@@ -128,10 +114,5 @@ pub fn vehicle_ring_rtf() -> f64 {
         }
         simulated += v.time();
     }
-    let wall = start.elapsed().as_secs_f64();
-    let seconds = match (cpu0, thread_cpu_s()) {
-        (Some(a), Some(b)) if b > a => b - a,
-        _ => wall,
-    };
-    simulated / seconds
+    simulated / clock.spent()
 }
