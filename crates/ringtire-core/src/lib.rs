@@ -6,6 +6,7 @@
 //! wrench in ISO-C at the wheel centre; wheel order FL, FR, RL, RR.
 #![warn(missing_docs)]
 
+pub mod atomic_file;
 pub mod channel;
 pub mod ode;
 pub mod stopwatch;

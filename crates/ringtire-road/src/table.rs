@@ -1,7 +1,6 @@
 //! Tables of points for `ringtire road`: reading `x_m,y_m` CSV files and writing result
 //! tables atomically (a temporary file renamed into place, so no partial output remains).
 
-use std::io::Write;
 use std::path::Path;
 
 use crate::RoadError;
@@ -58,28 +57,18 @@ pub fn read_points(path: &Path) -> Result<Vec<(f64, f64)>, RoadError> {
 
 /// Writes `header` and `rows` (already formatted fields) as CSV to `path`, atomically.
 pub fn write_atomic(path: &Path, header: &[&str], rows: &[Vec<String>]) -> Result<(), RoadError> {
-    let io = |source| RoadError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    let file_name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{file_name}.tmp{}", std::process::id()));
-    let result = (|| {
-        let mut out = std::io::BufWriter::new(std::fs::File::create(&tmp)?);
-        writeln!(out, "{}", header.join(","))?;
-        for row in rows {
-            writeln!(out, "{}", row.join(","))?;
-        }
-        out.into_inner().map_err(|e| e.into_error())?.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+    let mut text = header.join(",");
+    text.push('\n');
+    for row in rows {
+        text.push_str(&row.join(","));
+        text.push('\n');
     }
-    result.map_err(io)
+    ringtire_core::atomic_file::write_atomically(path, text.as_bytes()).map_err(|source| {
+        RoadError::Io {
+            path: path.to_path_buf(),
+            source,
+        }
+    })
 }
 
 /// A number in the shortest form that reads back to the same f64.

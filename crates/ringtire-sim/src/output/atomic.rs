@@ -73,11 +73,7 @@ impl Drop for Staging {
 
 /// Write `bytes` to `path` through a temporary file in the same folder and a rename.
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), SimError> {
-    let mut temp = path.as_os_str().to_owned();
-    temp.push(".partial");
-    let temp = PathBuf::from(temp);
-    std::fs::write(&temp, bytes).map_err(|e| SimError::io(&temp, e))?;
-    std::fs::rename(&temp, path).map_err(|e| SimError::io(path, e))
+    ringtire_core::atomic_file::write_atomically(path, bytes).map_err(|e| SimError::io(path, e))
 }
 
 #[cfg(test)]
