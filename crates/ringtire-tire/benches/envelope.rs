@@ -3,20 +3,12 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use ringtire_core::{Rot3, Vec3};
-use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
+use ringtire_tire::envelope::bench::seed_oblique_cleat;
 use ringtire_tire::envelope::{EnvelopeParams, Enveloper, WheelPose};
 use std::hint::black_box;
 
 fn oblique_cleat(c: &mut Criterion) {
-    let road = Obstacle::new(
-        Section::Bump { length: 0.02 },
-        0.01,
-        Edge::Sharp,
-        1.0,
-        0.0,
-        43.5f64.to_radians(),
-        Lateral::All,
-    );
+    let road = seed_oblique_cleat();
     let speed = 39.0 / 3.6;
     let dt = 2e-4;
     let steps = 1000; // 2.17 m of travel across the cleat

@@ -100,11 +100,7 @@ pub fn vehicle_ring_rtf() -> f64 {
             let inputs = v.tire_inputs(&planes);
             let outputs = v.tire_outputs();
             for i in 0..4 {
-                let pose = WheelPose {
-                    p_EC_E: inputs[i].p_EC_E,
-                    v_EC_E: inputs[i].v_EC_E,
-                    r_EC: inputs[i].r_EC,
-                };
+                let pose = WheelPose::of(&inputs[i]);
                 planes[i] =
                     contacts[i].plane(&road, &pose, outputs[i].contact.a, outputs[i].contact.b);
             }

@@ -176,11 +176,7 @@ fn a_rough_road_run_with_enveloping_stays_finite() {
         let inputs = v.tire_inputs(&planes);
         let outputs = v.tire_outputs();
         for i in 0..4 {
-            let pose = WheelPose {
-                p_EC_E: inputs[i].p_EC_E,
-                v_EC_E: inputs[i].v_EC_E,
-                r_EC: inputs[i].r_EC,
-            };
+            let pose = WheelPose::of(&inputs[i]);
             planes[i] = contacts[i].plane(&road, &pose, outputs[i].contact.a, outputs[i].contact.b);
         }
         v.step(STEP_S, &controls, &planes).expect("finite run");

@@ -41,12 +41,7 @@ struct RigExperiment<T: Tire> {
 impl<T: Tire> RigExperiment<T> {
     /// The pose of the wheel carrier now.
     fn pose(&self) -> WheelPose {
-        let input = self.rig.input();
-        WheelPose {
-            p_EC_E: input.p_EC_E,
-            v_EC_E: input.v_EC_E,
-            r_EC: input.r_EC,
-        }
+        WheelPose::of(&self.rig.input())
     }
 
     /// Contact half-length and half-width at the current state.

@@ -55,11 +55,7 @@ impl<T: Tire> VehicleExperiment<T> {
         let inputs = self.vehicle.tire_inputs(&self.planes);
         let outputs = self.vehicle.tire_outputs();
         for i in 0..4 {
-            let pose = WheelPose {
-                p_EC_E: inputs[i].p_EC_E,
-                v_EC_E: inputs[i].v_EC_E,
-                r_EC: inputs[i].r_EC,
-            };
+            let pose = WheelPose::of(&inputs[i]);
             let c = outputs[i].contact;
             self.planes[i] = self.contacts[i].plane(&self.road, &pose, c.a, c.b);
         }

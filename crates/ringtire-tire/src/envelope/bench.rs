@@ -68,11 +68,7 @@ pub fn rig_oblique_cleat_rtf() -> f64 {
                 (a, b) = (c.a, c.b);
             }
             let input = rig.input();
-            let pose = WheelPose {
-                p_EC_E: input.p_EC_E,
-                v_EC_E: input.v_EC_E,
-                r_EC: input.r_EC,
-            };
+            let pose = WheelPose::of(&input);
             rig.set_plane(contact.plane(&road, &pose, a, b));
             rig.step(STEP_S);
         }

@@ -71,6 +71,17 @@ pub struct WheelPose {
     pub r_EC: Rot3,
 }
 
+impl WheelPose {
+    /// The pose of the wheel whose tire sees `input`.
+    pub fn of(input: &crate::TireInput) -> Self {
+        Self {
+            p_EC_E: input.p_EC_E,
+            v_EC_E: input.v_EC_E,
+            r_EC: input.r_EC,
+        }
+    }
+}
+
 /// The enveloping model's outputs at one update, for the tire and for diagnostics.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Envelope {
