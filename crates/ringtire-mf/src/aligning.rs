@@ -7,7 +7,8 @@
 
 use std::f64::consts::{FRAC_2_PI, PI};
 
-use crate::common::{Common, EPS, Zeta, sign, sign_nz};
+use crate::common::{Common, Curve, EPS, Zeta, sign, sign_nz};
+use crate::lanes;
 use crate::lateral::PureFy;
 use crate::params::{Coefficients, MfVersion};
 
@@ -24,8 +25,6 @@ pub(crate) struct MzInputs {
     pub fy0_g0: f64,
     /// Gyκ.
     pub Gyk: f64,
-    /// Kxκ [N].
-    pub Kxk: f64,
     /// Combined Fx, Fy [N].
     pub fx: f64,
     pub fy_c: f64,
@@ -33,48 +32,100 @@ pub(crate) struct MzInputs {
     pub SVyk: f64,
 }
 
-/// Mz with its trail and residual moment.
+/// Mz's coefficients that do not depend on the slip angle, from the pure lateral slip; the
+/// evaluation takes them through the trail slip's stages at one or two slip angles.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Mz {
-    pub mz: f64,
-    pub t: f64,
-    pub mzr: f64,
+pub(crate) struct Aligning {
+    Dt: f64,
+    Bt: f64,
+    Ct: f64,
+    /// Et without its slip-angle factor, and that factor's slope.
+    Et0: f64,
+    Et_a: f64,
+    SHt: f64,
+    SHf: f64,
+    /// (Kxκ/Kyα')²·κ² of the equivalent slip angles [B2010 (A54), (A55)].
+    rk: f64,
 }
 
-/// Mz [P2012 (4.E71)].
-pub(crate) fn mz(c: &Coefficients, version: MfVersion, k: &Common, z: &Zeta, m: &MzInputs) -> Mz {
+impl Aligning {
+    pub fn new(c: &Coefficients, k: &Common, fy: &PureFy, Kxk: f64, fz_m: f64, z: &Zeta) -> Self {
+        let (a, s) = (&c.aligning, &c.scaling);
+        let R0 = c.dimension.unloaded_radius;
+        let (dfz, dpi, g, gs) = (k.dfz, k.dpi, k.gamma, k.gamma_s);
+        let SHt = a.qhz1 + a.qhz2 * dfz + (a.qhz3 + a.qhz4 * dfz) * gs; // (4.E35)
+        let Kya_p = fy.Kya + EPS * sign_nz(fy.Kya); // (4.E39)
+        let SHf = fy.SHy + fy.SVy / Kya_p; // (4.E38)
+        let Dt = (a.qdz1 + a.qdz2 * dfz)
+            * (1.0 - a.ppz1 * dpi)
+            * (1.0 + a.qdz3 * g + a.qdz4 * g * g)
+            * fz_m
+            * (R0 / k.fz0p)
+            * s.ltr
+            * z.z5; // (A60)
+        let Bt = (a.qbz1 + a.qbz2 * dfz + a.qbz3 * dfz * dfz)
+            * (1.0 + a.qbz4 * g + a.qbz5 * g.abs())
+            * s.lky
+            / k.lmuy_s; // (A58)
+        let ratio = Kxk / Kya_p;
+        Aligning {
+            Dt,
+            Bt,
+            Ct: a.qcz1, // (4.E41)
+            Et0: a.qez1 + a.qez2 * dfz + a.qez3 * dfz * dfz,
+            Et_a: (a.qez4 + a.qez5 * gs) * FRAC_2_PI,
+            SHt,
+            SHf,
+            rk: ratio * ratio * k.kappa * k.kappa,
+        }
+    }
+
+    /// At the slip angle of `ka`: the equivalent residual-moment slip angle αr,eq and the
+    /// trail's cosine curve at αt,eq [B2010 (A54), (A55)], [P2012 (4.E34), (4.E37), (4.E44),
+    /// (4.E73)].
+    pub fn equivalent(&self, ka: &Common) -> (f64, Curve) {
+        let alpha_r = ka.alpha_s + self.SHf; // (4.E37)
+        let alpha_t = ka.alpha_s + self.SHt; // (4.E34)
+        let eq_arg = |tan: f64| (tan * tan + self.rk).sqrt();
+        let tn = lanes::tan([alpha_r, alpha_t]);
+        let a = lanes::atan([eq_arg(tn[0]), eq_arg(tn[1]), self.Bt * self.Ct * alpha_t]);
+        let (alpha_r_eq, alpha_t_eq) = (a[0] * sign(alpha_r), a[1] * sign(alpha_t)); // (A54), (A55)
+        let mut Et = self.Et0 * (1.0 + self.Et_a * a[2]); // (4.E44)
+        if ka.limits && Et > 1.0 {
+            Et = 1.0;
+        }
+        (alpha_r_eq, Curve::weight(self.Bt, self.Ct, Et, alpha_t_eq))
+    }
+
+    /// Pneumatic trail t from the trail curve's value `y` at the slip angle of `ka`
+    /// [P2012 (4.E73)].
+    pub fn trail(&self, c: &Coefficients, ka: &Common, y: f64) -> f64 {
+        let mut t = self.Dt * y * ka.cos_alpha_p; // (4.E73)
+        t *= c.scaling.lfzo; // MFeval: TNO multiplies the trail by LFZO
+        if ka.low_speed {
+            t *= ka.smooth;
+        }
+        t
+    }
+}
+
+/// Residual moment Mzr at the slip angle of `ka` and its equivalent αr,eq [P2012 (4.E75)].
+pub(crate) fn residual(
+    c: &Coefficients,
+    ka: &Common,
+    z: &Zeta,
+    m: &MzInputs,
+    alpha_r_eq: f64,
+) -> f64 {
     let (a, s) = (&c.aligning, &c.scaling);
     let R0 = c.dimension.unloaded_radius;
-    let (dfz, dpi, g, gs) = (k.dfz, k.dpi, k.gamma, k.gamma_s);
-    let fz = m.fz_m;
-    let SHt = a.qhz1 + a.qhz2 * dfz + (a.qhz3 + a.qhz4 * dfz) * gs; // (4.E35)
-    let Kya_p = m.fy.Kya + EPS * sign_nz(m.fy.Kya); // (4.E39)
-    let SHf = m.fy.SHy + m.fy.SVy / Kya_p; // (4.E38)
-    let alpha_r = k.alpha_s + SHf; // (4.E37)
-    let alpha_t = k.alpha_s + SHt; // (4.E34)
-    let Dt = (a.qdz1 + a.qdz2 * dfz)
-        * (1.0 - a.ppz1 * dpi)
-        * (1.0 + a.qdz3 * g + a.qdz4 * g * g)
-        * fz
-        * (R0 / k.fz0p)
-        * s.ltr
-        * z.z5; // (A60)
-    let Bt = (a.qbz1 + a.qbz2 * dfz + a.qbz3 * dfz * dfz)
-        * (1.0 + a.qbz4 * g + a.qbz5 * g.abs())
-        * s.lky
-        / k.lmuy_s; // (A58)
-    let Ct = a.qcz1; // (4.E41)
-    let mut Et = (a.qez1 + a.qez2 * dfz + a.qez3 * dfz * dfz)
-        * (1.0 + (a.qez4 + a.qez5 * gs) * FRAC_2_PI * (Bt * Ct * alpha_t).atan()); // (4.E44)
-    if k.limits && Et > 1.0 {
-        Et = 1.0;
-    }
+    let (dfz, dpi, gs) = (ka.dfz, ka.dpi, ka.gamma_s);
     let (zeta0, zeta7, zeta8_m1) = if z.on {
-        turn_slip_moment(c, k, z, m)
+        turn_slip_moment(c, ka, z, m)
     } else {
         (1.0, Zeta7::Real(1.0), 0.0)
     };
-    let Dr = fz
+    let Dr = m.fz_m
         * R0
         * ((a.qdz6 + a.qdz7 * dfz) * s.lres * z.z2
             + ((a.qdz8 + a.qdz9 * dfz) * (1.0 + a.ppz2 * dpi)
@@ -82,23 +133,17 @@ pub(crate) fn mz(c: &Coefficients, version: MfVersion, k: &Common, z: &Zeta, m: 
                 * gs
                 * s.lkzc
                 * zeta0)
-        * k.lmuy_s
-        * sign(k.vx)
-        * if k.alpha_star {
-            k.alpha_s.cos()
+        * ka.lmuy_s
+        * sign(ka.vx)
+        * if ka.alpha_star {
+            ka.alpha_s.cos()
         } else {
-            k.cos_alpha
+            ka.cos_alpha
         }
         + zeta8_m1; // (4.E47)
-    let Br = (a.qbz9 * s.lky / k.lmuy_s + a.qbz10 * m.fy.By * m.fy.Cy) * z.z6; // (4.E45)
-    let ratio = m.Kxk / Kya_p;
-    let rk = ratio * ratio * k.kappa * k.kappa;
-    let alpha_r_eq = (alpha_r.tan().powi(2) + rk).sqrt().atan() * sign(alpha_r); // (A54)
-    let alpha_t_eq = (alpha_t.tan().powi(2) + rk).sqrt().atan() * sign(alpha_t); // (A55)
-    let s_arm =
-        R0 * (a.ssz1 + a.ssz2 * (m.fy_c / c.vertical.fnomin) + (a.ssz3 + a.ssz4 * dfz) * g) * s.ls; // (A56)
+    let Br = (a.qbz9 * s.lky / ka.lmuy_s + a.qbz10 * m.fy.By * m.fy.Cy) * z.z6; // (4.E45)
     let x = Br * alpha_r_eq;
-    let mut mzr = Dr
+    let mzr = Dr
         * match zeta7 {
             Zeta7::Real(cr) => {
                 if cr == 1.0 {
@@ -109,19 +154,28 @@ pub(crate) fn mz(c: &Coefficients, version: MfVersion, k: &Common, z: &Zeta, m: 
             }
             Zeta7::Imaginary(ci) => (ci * x.atan()).cosh(),
         }; // (4.E75)
-    let bt = Bt * alpha_t_eq;
-    let mut t = Dt * (Ct * (bt - Et * (bt - bt.atan())).atan()).cos() * k.cos_alpha_p; // (4.E73)
-    t *= s.lfzo; // MFeval: TNO multiplies the trail by LFZO
-    if k.low_speed {
-        t *= k.smooth;
-        mzr *= k.smooth;
-    }
-    let mz = if version == MfVersion::Mf52 {
+    if ka.low_speed { mzr * ka.smooth } else { mzr }
+}
+
+/// Mz [P2012 (4.E71)] from the trail `t` and residual moment `mzr`.
+pub(crate) fn mz(
+    c: &Coefficients,
+    version: MfVersion,
+    k: &Common,
+    m: &MzInputs,
+    t: f64,
+    mzr: f64,
+) -> f64 {
+    let (a, s) = (&c.aligning, &c.scaling);
+    let R0 = c.dimension.unloaded_radius;
+    let s_arm = R0
+        * (a.ssz1 + a.ssz2 * (m.fy_c / c.vertical.fnomin) + (a.ssz3 + a.ssz4 * k.dfz) * k.gamma)
+        * s.ls; // (A56)
+    if version == MfVersion::Mf52 {
         -t * (m.fy_c - m.SVyk) + mzr + s_arm * m.fx // MF-Tyre 5.2 manual (via MFeval)
     } else {
         -t * (m.Gyk * m.fy0_g0) + mzr + s_arm * m.fx // (4.E74), (4.E72), (4.E71)
-    };
-    Mz { mz, t, mzr }
+    }
 }
 
 /// Cr = ζ7, which MATLAB's acos makes imaginary when its argument exceeds 1.

@@ -4,6 +4,7 @@
 #![allow(non_snake_case)]
 
 use crate::conditions::Conditions;
+use crate::lanes;
 use crate::params::Coefficients;
 
 /// Small value against singularities [P2012 (4.E6a)].
@@ -27,18 +28,56 @@ pub(crate) fn sign_nz(x: f64) -> f64 {
     if x < 0.0 { -1.0 } else { 1.0 }
 }
 
-/// The Magic Formula `D sin(C atan(B x − E (B x − atan(B x))))` without D [P2012 (4.E9)].
-#[inline]
-pub(crate) fn mf_sin(B: f64, C: f64, E: f64, x: f64) -> f64 {
-    let bx = B * x;
-    (C * (bx - E * (bx - bx.atan())).atan()).sin()
+/// One Magic Formula curve `sin(C atan(B x − E (B x − atan(B x))) + q·π/2)` awaiting
+/// evaluation [P2012 (4.E9), (4.E51)]: the force shape without D (q = 0) or the
+/// combined-slip weighting's cosine (q = 1). The evaluation gathers its curves and computes
+/// them together ([`curve_values`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Curve {
+    /// B·x.
+    pub bx: f64,
+    /// Shape factor C.
+    pub c: f64,
+    /// Curvature factor E.
+    pub e: f64,
+    /// 0: sine; 1: cosine.
+    pub q: u64,
 }
 
-/// The weighting function `cos(C atan(B x − E (B x − atan(B x))))` [P2012 (4.E51)].
-#[inline]
-pub(crate) fn mf_cos(B: f64, C: f64, E: f64, x: f64) -> f64 {
-    let bx = B * x;
-    (C * (bx - E * (bx - bx.atan())).atan()).cos()
+impl Curve {
+    /// The force shape D⁻¹·F at x [P2012 (4.E9)].
+    pub fn force(B: f64, C: f64, E: f64, x: f64) -> Self {
+        Curve {
+            bx: B * x,
+            c: C,
+            e: E,
+            q: 0,
+        }
+    }
+
+    /// The weighting cosine at x [P2012 (4.E51)].
+    pub fn weight(B: f64, C: f64, E: f64, x: f64) -> Self {
+        Curve {
+            q: 1,
+            ..Curve::force(B, C, E, x)
+        }
+    }
+
+    /// This one curve's value (for the rare scalar uses, e.g. turn slip).
+    pub fn value(self) -> f64 {
+        curve_values([self])[0]
+    }
+}
+
+/// The values of `N` curves, evaluated together.
+#[inline(always)]
+pub(crate) fn curve_values<const N: usize>(c: [Curve; N]) -> [f64; N] {
+    lanes::curves(
+        c.map(|v| v.bx),
+        c.map(|v| v.c),
+        c.map(|v| v.e),
+        c.map(|v| v.q),
+    )
 }
 
 /// cos(atan(x)) without trigonometry.
@@ -115,15 +154,7 @@ impl Common {
         let fz0p = c.scaling.lfzo * c.vertical.fnomin; // (4.E1)
         let dfz = (s.fz - fz0p) / fz0p; // (4.E2a)
         let dpi = (s.p - c.operating_conditions.nompres) / c.operating_conditions.nompres; // (4.E2b)
-        let (alpha_s, gamma_s) = if alpha_star {
-            (s.alpha.tan() * sign(s.vx), s.gamma.sin()) // (4.E3), (4.E4)
-        } else {
-            (s.alpha, s.gamma)
-        };
-        // Vc = |Vx|·sqrt(1 + tan²α) = |Vx|/|cos α| with Vsy = tan α·|Vx| [P2012 (2.12)].
-        let cos_alpha = s.alpha.cos();
-        let vc = s.vx.abs() / cos_alpha.abs();
-        let vc_p = vc + EPS * sign_nz(vc); // (4.E6a)
+        let gamma_s = if alpha_star { s.gamma.sin() } else { s.gamma }; // (4.E4)
         // Aμ = 1 and LMUV = 0: λ*μ = λ'μ = λμ (4.E7), (4.E8).
         let (lmux, lmuy) = (c.scaling.lmux, c.scaling.lmuy);
         Common {
@@ -134,10 +165,10 @@ impl Common {
             fz0p,
             dfz,
             dpi,
-            alpha_s,
+            alpha_s: 0.0,
             gamma_s,
-            cos_alpha_p: s.vx / vc_p, // (4.E6)
-            cos_alpha,
+            cos_alpha_p: 0.0,
+            cos_alpha: 1.0,
             lmux_s: lmux,
             lmuy_s: lmuy,
             lmux_p: lmux,
@@ -146,6 +177,26 @@ impl Common {
             low_speed: s.flags.contains(crate::conditions::LimitFlags::LOW_SPEED),
             alpha_star,
             limits,
+        }
+        .at_alpha(s.alpha)
+    }
+
+    /// The same quantities at another (limited) slip angle `alpha` [rad]: α*, cos α, cos α'.
+    pub fn at_alpha(self, alpha: f64) -> Self {
+        let alpha_s = if self.alpha_star {
+            alpha.tan() * sign(self.vx) // (4.E3)
+        } else {
+            alpha
+        };
+        // Vc = |Vx|·sqrt(1 + tan²α) = |Vx|/|cos α| with Vsy = tan α·|Vx| [P2012 (2.12)].
+        let cos_alpha = alpha.cos();
+        let vc = self.vx.abs() / cos_alpha.abs();
+        let vc_p = vc + EPS * sign_nz(vc); // (4.E6a)
+        Common {
+            alpha_s,
+            cos_alpha,
+            cos_alpha_p: self.vx / vc_p, // (4.E6)
+            ..self
         }
     }
 }

@@ -3,48 +3,65 @@
 //! force SVyκ [P2012 (4.E58)–(4.E67)], as in MFeval `calculateFy0`/`calculateFy`.
 #![allow(non_snake_case)]
 
-use crate::common::{Common, EPS, Zeta, cos_atan, mf_cos, mf_sin, sign, sign_nz};
+use crate::common::{Common, Curve, EPS, Zeta, cos_atan, sign, sign_nz};
 use crate::params::{Coefficients, MfVersion};
 
-/// Pure lateral slip results.
+/// Pure lateral slip: the coefficients of Fy0 and its curve, awaiting its value.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct PureFy {
-    pub fy0: f64,
+    pub curve: Curve,
+    pub Dy: f64,
     pub muy: f64,
     pub Kya: f64,
     pub SHy: f64,
     pub SVy: f64,
     pub By: f64,
     pub Cy: f64,
+    reverse: bool,
 }
 
-/// Cornering stiffness Kyα at inclination `gamma_s` [P2012 (4.E25)].
+impl PureFy {
+    /// Fy0 from the curve's value `y` [P2012 (4.E19)].
+    pub fn fy0(&self, y: f64) -> f64 {
+        let fy0 = self.Dy * y + self.SVy; // (4.E19)
+        if self.reverse { -fy0 } else { fy0 }
+    }
+}
+
+/// The argument of the arc tangent in Kyα at inclination `gamma_s` [P2012 (4.E25)].
 #[inline]
-pub(crate) fn kya(c: &Coefficients, k: &Common, z3: f64, gamma_s: f64) -> f64 {
-    let (y, s) = (&c.lateral, &c.scaling);
-    y.pky1
-        * k.fz0p
-        * (1.0 + y.ppy1 * k.dpi)
-        * (1.0 - y.pky3 * gamma_s.abs())
-        * (y.pky4
-            * ((k.fz / k.fz0p) / ((y.pky2 + y.pky5 * gamma_s * gamma_s) * (1.0 + y.ppy2 * k.dpi)))
-                .atan())
-        .sin()
-        * z3
-        * s.lky
+pub(crate) fn kya_arg(c: &Coefficients, k: &Common, gamma_s: f64) -> f64 {
+    let y = &c.lateral;
+    (k.fz / k.fz0p) / ((y.pky2 + y.pky5 * gamma_s * gamma_s) * (1.0 + y.ppy2 * k.dpi))
 }
 
-/// Fy0 at inclination `gamma_s` (γ*) [P2012 (4.E19)]. `z` carries turn slip.
+/// Cornering stiffness Kyα at inclination `gamma_s` [P2012 (4.E25)], given
+/// `sine` = sin(PKY4·atan(`kya_arg`)).
+#[inline]
+pub(crate) fn kya_with(c: &Coefficients, k: &Common, z3: f64, gamma_s: f64, sine: f64) -> f64 {
+    let (y, s) = (&c.lateral, &c.scaling);
+    y.pky1 * k.fz0p * (1.0 + y.ppy1 * k.dpi) * (1.0 - y.pky3 * gamma_s.abs()) * sine * z3 * s.lky
+}
+
+/// Kyα at inclination `gamma_s` on its own (outside the batched evaluation).
+pub(crate) fn kya(c: &Coefficients, k: &Common, z3: f64, gamma_s: f64) -> f64 {
+    let angle = c.lateral.pky4 * kya_arg(c, k, gamma_s).atan();
+    kya_with(c, k, z3, gamma_s, angle.sin())
+}
+
+/// The coefficients of Fy0 at inclination `gamma_s` (γ*) with its cornering stiffness
+/// `Kya` [P2012 (4.E20)–(4.E30)]; `Kya0` (at γ = 0) enters with turn slip, which `z` carries.
 pub(crate) fn pure(
     c: &Coefficients,
     version: MfVersion,
     k: &Common,
     z: &Zeta,
     gamma_s: f64,
+    Kya: f64,
+    Kya0: f64,
 ) -> PureFy {
     let (y, s) = (&c.lateral, &c.scaling);
     let (dfz, dpi, fz) = (k.dfz, k.dpi, k.fz);
-    let Kya = kya(c, k, z.z3, gamma_s);
     let SVyg = fz * (y.pvy3 + y.pvy4 * dfz) * gamma_s * s.lkyc * k.lmuy_p * z.z2; // (4.E28)
     let signKya = sign_nz(Kya);
     let mut SHy = if version == MfVersion::Mf52 {
@@ -53,7 +70,7 @@ pub(crate) fn pure(
     } else {
         let Kyg0 = fz * (y.pky6 + y.pky7 * dfz) * (1.0 + y.ppy5 * dpi) * s.lkyc; // (4.E30)
         let (zeta0, zeta4) = if z.on {
-            turn_slip_shift(c, k, z, Kyg0, SVyg, Kya)
+            turn_slip_shift(c, k, z, Kyg0, SVyg, Kya, Kya0)
         } else {
             (1.0, 1.0)
         };
@@ -81,21 +98,19 @@ pub(crate) fn pure(
         Ey = 1.0;
     }
     let By = Kya / (Cy * Dy + EPS * sign_nz(Dy)); // (4.E26)
-    let mut fy0 = Dy * mf_sin(By, Cy, Ey, alpha_y) + SVy; // (4.E19)
-    if k.alpha_star && k.vx < 0.0 {
-        fy0 = -fy0;
-    }
     if fz == 0.0 {
         muy = 0.0;
     }
     PureFy {
-        fy0,
+        curve: Curve::force(By, Cy, Ey, alpha_y),
+        Dy,
         muy,
         Kya,
         SHy,
         SVy,
         By,
         Cy,
+        reverse: k.alpha_star && k.vx < 0.0,
     }
 }
 
@@ -107,10 +122,10 @@ fn turn_slip_shift(
     Kyg0: f64,
     SVyg: f64,
     Kya: f64,
+    Kya0: f64,
 ) -> (f64, f64) {
     let t = &c.turn_slip;
     let R0 = c.dimension.unloaded_radius;
-    let Kya0 = kya(c, k, z.z3, 0.0);
     let Kya_p = Kya + EPS * sign_nz(Kya); // (4.E39)
     let Kya0_p = Kya0 + EPS * sign_nz(Kya0);
     let CHyp = t.phyp1; // (4.85)
@@ -121,13 +136,13 @@ fn turn_slip_shift(
         0.0 // DEVIATION: MFeval divides by DHyp = 0 at Vx = 0 (NaN); the shift vanishes there.
     } else {
         let BHyp = KyRp0 / (CHyp * DHyp * Kya0_p); // (4.88)
-        DHyp * mf_sin(BHyp, CHyp, EHyp, R0 * z.phi) * sign(k.vx) // (4.80)
+        DHyp * Curve::force(BHyp, CHyp, EHyp, R0 * z.phi).value() * sign(k.vx) // (4.80)
     };
     (0.0, 1.0 + SHyp - SVyg / Kya_p) // (4.83), (4.84)
 }
 
-/// Combined-slip weighting Gyκ [P2012 (4.E59)].
-pub(crate) fn g_yk(c: &Coefficients, k: &Common) -> f64 {
+/// Combined-slip weighting Gyκ = cos(…κ…)/cos(…SHyκ…) [P2012 (4.E59)]: its two curves.
+pub(crate) fn g_yk(c: &Coefficients, k: &Common) -> [Curve; 2] {
     let y = &c.lateral;
     let mut Eyk = y.rey1 + y.rey2 * k.dfz; // (4.E64)
     if k.limits && Eyk > 1.0 {
@@ -139,23 +154,28 @@ pub(crate) fn g_yk(c: &Coefficients, k: &Common) -> f64 {
         * c.scaling.lyka; // (4.E62)
     let SHyk = y.rhy1 + y.rhy2 * k.dfz; // (4.E65)
     let kappa_s = k.kappa + SHyk; // (4.E61)
-    let Gyk0 = if SHyk == 0.0 {
-        1.0
-    } else {
-        mf_cos(Byk, Cyk, Eyk, SHyk)
-    }; // (4.E60)
-    mf_cos(Byk, Cyk, Eyk, kappa_s) / Gyk0 // (4.E59)
+    // (4.E59), over Gyκ0 (4.E60), which is 1 where SHyκ = 0.
+    [
+        Curve::weight(Byk, Cyk, Eyk, kappa_s),
+        Curve::weight(Byk, Cyk, Eyk, SHyk),
+    ]
 }
 
-/// κ-induced side force SVyκ [P2012 (4.E66), (4.E67)], low-speed reduced.
-pub(crate) fn sv_yk(c: &Coefficients, k: &Common, z: &Zeta, muy: f64) -> f64 {
+/// The argument RVY6·κ of the arc tangent in SVyκ [P2012 (4.E66)].
+pub(crate) fn sv_yk_arg(c: &Coefficients, k: &Common) -> f64 {
+    c.lateral.rvy6 * k.kappa
+}
+
+/// κ-induced side force SVyκ [P2012 (4.E66), (4.E67)], low-speed reduced, given
+/// `sine` = sin(RVY5·atan(`sv_yk_arg`)).
+pub(crate) fn sv_yk(c: &Coefficients, k: &Common, z: &Zeta, muy: f64, sine: f64) -> f64 {
     let y = &c.lateral;
     let DVyk = muy
         * k.fz
         * (y.rvy1 + y.rvy2 * k.dfz + y.rvy3 * k.gamma_s)
         * cos_atan(y.rvy4 * k.alpha_s)
         * z.z2; // (4.E67)
-    let mut SVyk = DVyk * (y.rvy5 * (y.rvy6 * k.kappa).atan()).sin() * c.scaling.lvyka; // (4.E66)
+    let mut SVyk = DVyk * sine * c.scaling.lvyka; // (4.E66)
     if k.low_speed {
         SVyk *= k.smooth;
     }

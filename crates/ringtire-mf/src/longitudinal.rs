@@ -2,18 +2,29 @@
 //! weighting Gxα [P2012 (4.E50)–(4.E57)], as in MFeval `calculateFx0`/`calculateFx`.
 #![allow(non_snake_case)]
 
-use crate::common::{Common, EPS, Zeta, cos_atan, mf_cos, mf_sin, sign, sign_nz};
+use crate::common::{Common, Curve, EPS, Zeta, cos_atan, sign, sign_nz};
 use crate::params::Coefficients;
 
-/// Pure longitudinal slip results.
+/// Pure longitudinal slip: the coefficients of Fx0 and its curve, awaiting its value.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct PureFx {
-    pub fx0: f64,
+    pub curve: Curve,
+    pub Dx: f64,
+    pub SVx: f64,
     pub mux: f64,
     pub Kxk: f64,
+    reverse: bool,
 }
 
-/// Fx0 [P2012 (4.E9)].
+impl PureFx {
+    /// Fx0 from the curve's value `y` [P2012 (4.E9)].
+    pub fn fx0(&self, y: f64) -> f64 {
+        let fx0 = self.Dx * y + self.SVx; // (4.E9)
+        if self.reverse { -fx0 } else { fx0 } // MFeval: backward speed check
+    }
+}
+
+/// The coefficients of Fx0 [P2012 (4.E10)–(4.E18)].
 pub(crate) fn pure(c: &Coefficients, k: &Common, z: &Zeta) -> PureFx {
     let (l, s) = (&c.longitudinal, &c.scaling);
     let (dfz, dpi, fz) = (k.dfz, k.dpi, k.fz);
@@ -41,15 +52,18 @@ pub(crate) fn pure(c: &Coefficients, k: &Common, z: &Zeta) -> PureFx {
     let kx = k.kappa + SHx; // (4.E10)
     // DEVIATION from P2012: Ex is not limited to ≤ 1 (MFeval has that check disabled).
     let Ex = (l.pex1 + l.pex2 * dfz + l.pex3 * dfz * dfz) * (1.0 - l.pex4 * sign(kx)) * s.lex; // (4.E14)
-    let mut fx0 = Dx * mf_sin(Bx, Cx, Ex, kx) + SVx; // (4.E9)
-    if k.vx < 0.0 {
-        fx0 = -fx0; // MFeval: backward speed check
+    PureFx {
+        curve: Curve::force(Bx, Cx, Ex, kx),
+        Dx,
+        SVx,
+        mux,
+        Kxk,
+        reverse: k.vx < 0.0,
     }
-    PureFx { fx0, mux, Kxk }
 }
 
-/// Combined-slip weighting Gxα [P2012 (4.E51)].
-pub(crate) fn g_xa(c: &Coefficients, k: &Common) -> f64 {
+/// Combined-slip weighting Gxα = cos(…α…)/cos(…SHxα…) [P2012 (4.E51)]: its two curves.
+pub(crate) fn g_xa(c: &Coefficients, k: &Common) -> [Curve; 2] {
     let l = &c.longitudinal;
     let Cxa = l.rcx1; // (4.E55)
     let Exa = l.rex1 + l.rex2 * k.dfz; // (4.E56), not limited (MFeval)
@@ -57,10 +71,9 @@ pub(crate) fn g_xa(c: &Coefficients, k: &Common) -> f64 {
     let Bxa =
         (l.rbx1 + l.rbx3 * k.gamma_s * k.gamma_s) * cos_atan(l.rbx2 * k.kappa) * c.scaling.lxal; // (4.E54)
     let alpha_s = k.alpha_s + SHxa; // (4.E53)
-    let Gxa0 = if SHxa == 0.0 {
-        1.0
-    } else {
-        mf_cos(Bxa, Cxa, Exa, SHxa)
-    }; // (4.E52)
-    mf_cos(Bxa, Cxa, Exa, alpha_s) / Gxa0 // (4.E51)
+    // (4.E51), over Gxα0 (4.E52), which is 1 where SHxα = 0.
+    [
+        Curve::weight(Bxa, Cxa, Exa, alpha_s),
+        Curve::weight(Bxa, Cxa, Exa, SHxa),
+    ]
 }

@@ -3,14 +3,15 @@
 
 use std::path::Path;
 
-use crate::aligning::{self, MzInputs};
+use crate::aligning::{self, Aligning, MzInputs};
 use crate::carcass::{self, CarcassStiffness};
-use crate::common::{Common, Zeta};
+use crate::common::{Common, Zeta, curve_values};
 use crate::conditions::{Conditions, LimitFlags, MfInput};
 use crate::error::{TirError, TirWarning};
+use crate::overturning::Overturning;
 use crate::params::{MfParams, MfVersion};
 use crate::vertical::{self, VerticalState};
-use crate::{lateral, longitudinal, overturning, patch, radii, rolling, tir, turn_slip};
+use crate::{lanes, lateral, longitudinal, patch, radii, rolling, tir, turn_slip};
 
 /// Evaluation switches, the digits of MFeval's `useMode`. The default is MFeval 111:
 /// combined slip, no α* = tan α, limits on.
@@ -88,6 +89,15 @@ pub struct MfForces {
     pub p: f64,
     /// Limits hit.
     pub limits: LimitFlags,
+}
+
+/// Pneumatic trail and residual moment at a second slip angle ([`MagicFormula::forces_with_trail`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Trail {
+    /// Pneumatic trail t [m].
+    pub t: f64,
+    /// Residual aligning moment Mzr [N m].
+    pub mzr: f64,
 }
 
 /// [`MfForces`] plus the geometry and stiffness diagnostics of MFeval's output.
@@ -210,14 +220,32 @@ impl MagicFormula {
         } else {
             0.0
         };
-        self.forces_at(&s, omega)
+        self.forces_at(&s, omega, None).0
+    }
+
+    /// [`Self::forces`] plus the pneumatic trail and residual moment at a second slip angle
+    /// `alpha_trail` [rad] (limited as α is): the rigid ring's trail slip α_t' (seed Eq. 10),
+    /// for a fraction of a second evaluation.
+    pub fn forces_with_trail(&self, input: &MfInput, alpha_trail: f64) -> (MfForces, Trail) {
+        let trail_input = MfInput {
+            alpha: alpha_trail,
+            ..*input
+        };
+        if self.options.turn_slip {
+            // The turn-slip factors ζ depend on α: a second evaluation, not a second trail.
+            let g = self.forces(&trail_input);
+            return (self.forces(input), Trail { t: g.t, mzr: g.mzr });
+        }
+        let s = Conditions::new(&self.params, input, self.options.limits);
+        let alpha_t = Conditions::new(&self.params, &trail_input, self.options.limits).alpha;
+        self.forces_at(&s, 0.0, Some(alpha_t))
     }
 
     /// Full evaluation: forces plus radii, contact patch, stiffnesses and relaxation lengths.
     pub fn evaluate(&self, input: &MfInput) -> MfOutput {
         let s = Conditions::new(&self.params, input, self.options.limits);
         let (omega, re) = self.spin(input, &s);
-        let forces = self.forces_at(&s, omega);
+        let forces = self.forces_at(&s, omega, None).0;
         let c = &self.params.c;
         let version = self.params.version;
         let dpi = self.dpi(s.p);
@@ -276,62 +304,109 @@ impl MagicFormula {
         }
     }
 
-    fn forces_at(&self, s: &Conditions, omega: f64) -> MfForces {
+    /// The evaluation in stages: each stage gathers the elementary functions of every
+    /// independent chain (Fx0, Fy0 at γ and at 0, the weights Gxα and Gyκ, the trail and
+    /// residual moment at α and at the trail slip angle, Mx) and computes them together
+    /// (`lanes`). `alpha_trail` is the (limited) slip angle of a second trail (the trail
+    /// returned is at α without it).
+    #[allow(non_snake_case)]
+    fn forces_at(&self, s: &Conditions, omega: f64, alpha_trail: Option<f64>) -> (MfForces, Trail) {
         let c = &self.params.c;
         let version = self.params.version;
         let o = self.options;
         let k = Common::new(c, s, o.alpha_star, o.limits);
+        let kt = alpha_trail.map(|a| k.at_alpha(a));
         let z = if o.turn_slip {
             turn_slip::zeta(c, s, &k, omega)
         } else {
             Zeta::NONE
         };
-        let fx0 = longitudinal::pure(c, &k, &z);
-        let fy0 = lateral::pure(c, version, &k, &z, k.gamma_s);
-        let fy0_g0 = if k.gamma_s == 0.0 {
-            fy0.fy0
-        } else {
-            let z0 = Zeta {
-                on: o.turn_slip,
-                ..z
-            };
-            lateral::pure(c, version, &k, &z0, 0.0).fy0
-        };
-        let fx = longitudinal::g_xa(c, &k) * fx0.fx0; // (4.E50)
-        let gyk = lateral::g_yk(c, &k);
-        let svyk = lateral::sv_yk(c, &k, &z, fy0.muy);
-        let fy = gyk * fy0.fy0 + svyk; // (4.E58)
-        let mx = overturning::mx(c, s.fz, s.gamma, k.dpi, fy);
-        let my = rolling::my(c, version, s, fx);
         let fz_m = if o.limits {
             if s.fz <= 0.0 { 0.0 } else { s.fz_low }
         } else {
             s.fz
         };
+        let ov = Overturning::new(c, s.fz);
+
+        // Stage 1: the slopes Kyα (at γ* and 0), SVyκ's shape and Mx's load terms.
+        let y = &c.lateral;
+        let a1 = lanes::atan([
+            lateral::kya_arg(c, &k, k.gamma_s),
+            lateral::kya_arg(c, &k, 0.0),
+            lateral::sv_yk_arg(c, &k),
+            ov.atan_args[0],
+            ov.atan_args[1],
+        ]);
+        let h1 = lanes::harmonic(
+            [
+                y.pky4 * a1[0],
+                y.pky4 * a1[1],
+                y.rvy5 * a1[2],
+                c.overturning.qsx5 * a1[3],
+            ],
+            [0, 0, 0, 1],
+        );
+        let Kya = lateral::kya_with(c, &k, z.z3, k.gamma_s, h1[0]);
+        let Kya0 = lateral::kya_with(c, &k, z.z3, 0.0, h1[1]);
+        let fx0 = longitudinal::pure(c, &k, &z);
+        let fy0 = lateral::pure(c, version, &k, &z, k.gamma_s, Kya, Kya0);
+        let fy0_g0 = lateral::pure(c, version, &k, &z, 0.0, Kya0, Kya0);
+
+        // Stage 2: the equivalent slip angles of the trail and residual moment.
+        let al = Aligning::new(c, &k, &fy0, fx0.Kxk, fz_m, &z);
+        let (alpha_r_eq, trail_curve) = al.equivalent(&k);
+        let second = kt.map(|kt| (kt, al.equivalent(&kt)));
+
+        // Stage 3: every Magic Formula curve.
+        let [gxa, gxa0] = longitudinal::g_xa(c, &k);
+        let [gyk, gyk0] = lateral::g_yk(c, &k);
+        let v = curve_values([
+            fx0.curve,
+            fy0.curve,
+            fy0_g0.curve,
+            gxa,
+            gxa0,
+            gyk,
+            gyk0,
+            trail_curve,
+        ]);
+        let second = second.map(|(kt, (eq, curve))| (kt, eq, curve_values([curve])[0]));
+
+        let fx = v[3] / v[4] * fx0.fx0(v[0]); // (4.E50), (4.E51)
+        let Gyk = v[5] / v[6]; // (4.E59)
+        let fy0_value = fy0.fy0(v[1]);
+        let SVyk = lateral::sv_yk(c, &k, &z, fy0.muy, h1[2]);
+        let fy = Gyk * fy0_value + SVyk; // (4.E58)
+        let mx = ov.mx(c, s.gamma, k.dpi, fy, h1[3], a1[4]);
+        let my = rolling::my(c, version, s, fx);
         let m = MzInputs {
             fz_m,
             phit: s.phit,
             fy: fy0,
-            fy0_g0,
-            Gyk: gyk,
-            Kxk: fx0.Kxk,
+            fy0_g0: fy0_g0.fy0(v[2]),
+            Gyk,
             fx,
             fy_c: fy,
-            SVyk: svyk,
+            SVyk,
         };
-        let mz = aligning::mz(c, version, &k, &z, &m);
+        let t = al.trail(c, &k, v[7]);
+        let mzr = aligning::residual(c, &k, &z, &m, alpha_r_eq);
+        let trail = second.map_or(Trail { t, mzr }, |(kt, eq, y)| Trail {
+            t: al.trail(c, &kt, y),
+            mzr: aligning::residual(c, &kt, &z, &m, eq),
+        });
         let muy = if o.limits { fy0.muy.abs() } else { fy0.muy };
-        MfForces {
+        let forces = MfForces {
             fx,
             fy,
             fz: s.fz,
             mx,
             my,
-            mz: mz.mz,
-            t: mz.t,
-            mzr: mz.mzr,
+            mz: aligning::mz(c, version, &k, &m, t, mzr),
+            t,
+            mzr,
             kxk: fx0.Kxk,
-            kya: fy0.Kya,
+            kya: Kya,
             mux: fx0.mux,
             muy,
             kappa: s.kappa,
@@ -339,7 +414,8 @@ impl MagicFormula {
             gamma: s.gamma,
             p: s.p,
             limits: s.flags,
-        }
+        };
+        (forces, trail)
     }
 
     // ---- Constructive relations (cheap; for the rigid ring and the vehicle) ----

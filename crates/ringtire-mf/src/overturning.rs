@@ -3,29 +3,58 @@
 //! (the book's 4.E69 lacks QSX12–QSX14).
 #![allow(non_snake_case)]
 
+use crate::lanes;
 use crate::params::Coefficients;
 
-/// Mx [N m] at load `fz`, inclination `gamma`, pressure change `dpi` and combined `fy`.
-pub(crate) fn mx(c: &Coefficients, fz: f64, gamma: f64, dpi: f64, fy: f64) -> f64 {
-    let (q, s) = (&c.overturning, &c.scaling);
-    let R0 = c.dimension.unloaded_radius;
-    let Fz0 = c.vertical.fnomin;
-    let fzmin = c.load_range.fzmin;
-    // MFeval, "empirically discovered": below FZMIN the load enters as Fz·(Fz/FZMIN)².
-    let fz = if fz < fzmin {
-        fz * (fz / fzmin).powi(2)
-    } else {
-        fz
-    };
-    let fzn = fz / Fz0;
-    let fyn = fy / Fz0;
-    R0 * fz
-        * s.lmx
-        * (q.qsx1 * s.lvmx - q.qsx2 * gamma * (1.0 + q.ppmx1 * dpi)
-            + q.qsx3 * fyn
-            + q.qsx4
-                * (q.qsx5 * (q.qsx6 * fzn).powi(2).atan()).cos()
-                * (q.qsx7 * gamma + q.qsx8 * (q.qsx9 * fyn).atan()).sin()
-            + q.qsx10 * (q.qsx11 * fzn).atan() * gamma)
-        + R0 * s.lmx * (fy * (q.qsx13 + q.qsx14 * gamma.abs()) - fz * q.qsx12 * gamma * gamma.abs())
+/// The load as Mx uses it [N], and the arguments of its two load-only arc tangents.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Overturning {
+    fz: f64,
+    /// (QSX6·Fz/Fz0)² and QSX11·Fz/Fz0.
+    pub atan_args: [f64; 2],
+}
+
+impl Overturning {
+    /// At load `fz` [N].
+    pub fn new(c: &Coefficients, fz: f64) -> Self {
+        let q = &c.overturning;
+        let fzmin = c.load_range.fzmin;
+        // MFeval, "empirically discovered": below FZMIN the load enters as Fz·(Fz/FZMIN)².
+        let fz = if fz < fzmin {
+            fz * (fz / fzmin).powi(2)
+        } else {
+            fz
+        };
+        let fzn = fz / c.vertical.fnomin;
+        Overturning {
+            fz,
+            atan_args: [(q.qsx6 * fzn).powi(2), q.qsx11 * fzn],
+        }
+    }
+
+    /// Mx [N m] at inclination `gamma`, pressure change `dpi` and combined `fy`, given
+    /// `cos5` = cos(QSX5·atan(`atan_args[0]`)) and `atan11` = atan(`atan_args[1]`).
+    pub fn mx(
+        &self,
+        c: &Coefficients,
+        gamma: f64,
+        dpi: f64,
+        fy: f64,
+        cos5: f64,
+        atan11: f64,
+    ) -> f64 {
+        let (q, s) = (&c.overturning, &c.scaling);
+        let R0 = c.dimension.unloaded_radius;
+        let fz = self.fz;
+        let fyn = fy / c.vertical.fnomin;
+        let lateral = lanes::sin([q.qsx7 * gamma + q.qsx8 * lanes::atan([q.qsx9 * fyn])[0]])[0];
+        R0 * fz
+            * s.lmx
+            * (q.qsx1 * s.lvmx - q.qsx2 * gamma * (1.0 + q.ppmx1 * dpi)
+                + q.qsx3 * fyn
+                + q.qsx4 * cos5 * lateral
+                + q.qsx10 * atan11 * gamma)
+            + R0 * s.lmx
+                * (fy * (q.qsx13 + q.qsx14 * gamma.abs()) - fz * q.qsx12 * gamma * gamma.abs())
+    }
 }

@@ -369,3 +369,32 @@ fn use_mode_digits_are_mfevals() {
     assert_eq!(MfOptions::from_use_mode(131), None);
     assert_eq!(MfOptions::from_use_mode(1111), None);
 }
+
+/// `forces_with_trail` gives `forces` at α and, as its trail, `forces`' t and Mzr at the
+/// second slip angle (limited as α is), for every file and option set.
+#[test]
+fn second_trail_equals_an_evaluation_at_that_slip_angle() {
+    for t in all() {
+        for mode in [111, 121, 112, 211] {
+            let t = t
+                .clone()
+                .with_options(MfOptions::from_use_mode(mode).unwrap());
+            for (i, alpha_t) in [-0.4, -0.05, 0.0, 0.02, 0.3, 1.5].into_iter().enumerate() {
+                let mut input = at(1500.0 + 1000.0 * i as f64, 0.07, 0.04, 0.03);
+                input.phit = if mode % 10 == 2 { 0.1 } else { 0.0 };
+                let (f, trail) = t.forces_with_trail(&input, alpha_t);
+                assert_eq!(f, t.forces(&input), "mode {mode}: forces at α");
+                let g = t.forces(&MfInput {
+                    alpha: alpha_t,
+                    ..input
+                });
+                for (name, a, b) in [("t", trail.t, g.t), ("Mzr", trail.mzr, g.mzr)] {
+                    assert!(
+                        (a - b).abs() <= 1e-12 * b.abs().max(1e-3),
+                        "mode {mode}, α_t {alpha_t}: {name} {a} against {b}"
+                    );
+                }
+            }
+        }
+    }
+}
