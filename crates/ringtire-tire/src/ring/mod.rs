@@ -12,7 +12,7 @@ mod vertical;
 use std::path::Path;
 
 use ringtire_core::Vec3;
-use ringtire_mf::{MagicFormula, MfInput, MfOptions, VerticalState};
+use ringtire_mf::{MagicFormula, MfInput, MfOptions, Trail, VerticalState};
 
 pub use params::{RingInputs, RingOverrides, RingParamError, RingParams, SplitPoint};
 pub use state::RingState;
@@ -114,18 +114,9 @@ pub(crate) fn lagged_forces(
         p: Some(pressure),
         omega: Some(omega.abs()),
     };
-    let f = mf.forces(&input);
     // seed Eq. (10): the trail and residual moment use the trail slip α_t'.
     let trail_alpha = alpha_trail.clamp(lim.alpha.0, lim.alpha.1);
-    let (t, mzr) = if (trail_alpha - input.alpha).abs() > 1e-9 {
-        let ft = mf.forces(&MfInput {
-            alpha: trail_alpha,
-            ..input
-        });
-        (ft.t, ft.mzr)
-    } else {
-        (f.t, f.mzr)
-    };
+    let (f, Trail { t, mzr }) = mf.forces_with_trail(&input, trail_alpha);
     // Mz = −t·Fy + Mzr + s·Fx [P2012 (4.E71)]: the MF's value with t and Mzr swapped for
     // their trail-slip values and the trail term scaled by the direction of travel.
     // DEVIATION: direction scaling and rolling-resistance fade (see above).
