@@ -1,7 +1,8 @@
 //! Speed figures for `ringtire bench`.
 
-use crate::{InitialConditions, Maneuver, ManeuverConfig, Vehicle, VehicleFile};
+use crate::{InitialConditions, Maneuver, ManeuverConfig, Vehicle, VehicleFile, VehicleParams};
 use ringtire_core::Stopwatch;
+use ringtire_mf::MagicFormula;
 use ringtire_tire::{EffectivePlane, MfSteady};
 
 /// The default vehicle and tire, embedded so the benchmark needs no files.
@@ -21,36 +22,49 @@ stop_when_stopped = false
 /// validation tests pass unchanged at this step, `docs/validation/vehicle.md`).
 const STEP_S: f64 = 0.005;
 
-/// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of the
-/// default vehicle on four steady-state MF tires (TNO 205/60R15) on a flat road, one core,
-/// step 5 ms, over a 10 s sine-steer maneuver repeated for about 1.5 s.
-pub fn vehicle_mf_rtf() -> f64 {
+/// The embedded default vehicle, its TNO 205/60R15 Magic Formula and the start at 80 km/h.
+fn default_setup() -> (VehicleParams, MagicFormula, InitialConditions) {
     let params = VehicleFile::from_toml_str(VEHICLE, "b_class_hatchback.toml")
         .and_then(|f| f.to_params())
         .expect("embedded vehicle parses");
-    let mf = ringtire_mf::MagicFormula::from_tir_str(TIR, "TNO_car205_60R15.tir")
-        .expect("embedded .tir parses");
-    let tire = MfSteady::new(mf);
-    let config = ManeuverConfig::from_toml_str(MANEUVER, "bench").expect("bench maneuver parses");
-    let planes = [EffectivePlane::level(0.0); 4];
+    let mf = MagicFormula::from_tir_str(TIR, "TNO_car205_60R15.tir").expect("embedded .tir parses");
     let init = InitialConditions {
         speed: 80.0 / 3.6,
         ..Default::default()
     };
+    (params, mf, init)
+}
+
+/// Simulated time per CPU s of the measuring thread (else per wall s) of repeated `run`s
+/// (each returns the simulated time [s]) for about 1.5 s.
+fn real_time_factor(mut run: impl FnMut() -> f64) -> f64 {
     let clock = Stopwatch::start();
     let mut simulated = 0.0;
     while clock.wall() < 1.5 {
-        let mut v =
-            Vehicle::new(params.clone(), tire.clone(), init, &planes).expect("vehicle builds");
+        simulated += run();
+    }
+    simulated / clock.spent()
+}
+
+/// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of the
+/// default vehicle on four steady-state MF tires (TNO 205/60R15) on a flat road, one core,
+/// step 5 ms, over a 10 s sine-steer maneuver repeated for about 1.5 s (each run from a
+/// copy of the vehicle built at static equilibrium once, before the clock starts).
+pub fn vehicle_mf_rtf() -> f64 {
+    let (params, mf, init) = default_setup();
+    let config = ManeuverConfig::from_toml_str(MANEUVER, "bench").expect("bench maneuver parses");
+    let planes = [EffectivePlane::level(0.0); 4];
+    let start = Vehicle::new(params, MfSteady::new(mf), init, &planes).expect("vehicle builds");
+    real_time_factor(|| {
+        let mut v = start.clone();
         let mut driver =
             Maneuver::new(&config, v.params(), &v.measurements()).expect("maneuver builds");
         for _ in 0..(10.0 / STEP_S) as usize {
             let c = driver.controls(&v.measurements());
             v.step(STEP_S, &c, &planes).expect("finite run");
         }
-        simulated += v.time();
-    }
-    simulated / clock.spent()
+        v.time()
+    })
 }
 
 /// Step of the rigid-ring benchmark [s]: the fixed-axle rig's RK4 step
@@ -61,54 +75,37 @@ const RING_STEP_S: f64 = 1e-3;
 
 /// Real-time factor of the default vehicle on four rigid-ring tires (TNO 205/60R15) with
 /// the 3D tandem-cam enveloping model on every wheel, on the ISO 8608 "bad asphalt" road
-/// (class C), 80 km/h held, light steer, step 1 ms, 1 s runs repeated for about 1.5 s;
-/// simulated s per CPU s of the measuring thread (else per wall s).
+/// (class C), 80 km/h held, light steer, step 1 ms, 1 s runs repeated for about 1.5 s
+/// (each from a copy of the vehicle and its enveloping contacts built before the clock
+/// starts); simulated s per CPU s of the measuring thread (else per wall s).
 pub fn vehicle_ring_rtf() -> f64 {
     use ringtire_road::iso8608::Iso8608;
-    use ringtire_tire::envelope::{EnvelopeParams, RoadContact, WheelPose};
-    let params = VehicleFile::from_toml_str(VEHICLE, "b_class_hatchback.toml")
-        .and_then(|f| f.to_params())
-        .expect("embedded vehicle parses");
-    let mf = ringtire_mf::MagicFormula::from_tir_str(TIR, "TNO_car205_60R15.tir")
-        .expect("embedded .tir parses");
+    use ringtire_tire::envelope::{EnvelopeParams, RoadContact};
+    let (params, mf, init) = default_setup();
     let cams = EnvelopeParams::from_tir(mf.params()).expect("embedded .tir cams are valid");
     let tire = ringtire_tire::RigidRing::new(mf, &ringtire_tire::RingOverrides::default())
         .expect("ring tire builds");
     let road = Iso8608::bad_asphalt(1).generate();
     let flat = [EffectivePlane::level(0.0); 4];
-    let init = InitialConditions {
-        speed: 80.0 / 3.6,
-        ..Default::default()
-    };
     let controls = crate::Controls {
         steering_wheel_angle: 0.1,
         throttle: 0.15,
         ..Default::default()
     };
-    let clock = Stopwatch::start();
-    let mut simulated = 0.0;
-    while clock.wall() < 1.5 {
-        let mut v =
-            Vehicle::new(params.clone(), tire.clone(), init, &flat).expect("vehicle builds");
-        let mut contacts: Vec<RoadContact> = v
-            .tire_outputs()
-            .iter()
-            .map(|o| RoadContact::enveloping(cams, o.contact.b).expect("enveloper builds"))
-            .collect();
+    let start = Vehicle::new(params, tire, init, &flat).expect("vehicle builds");
+    let contacts: [RoadContact; 4] = std::array::from_fn(|i| {
+        RoadContact::enveloping(cams, start.tire_outputs()[i].contact.b).expect("enveloper builds")
+    });
+    real_time_factor(|| {
+        let mut v = start.clone();
+        let mut contacts = contacts.clone();
         let mut planes = flat;
         for _ in 0..(1.0 / RING_STEP_S) as usize {
-            let inputs = v.tire_inputs(&planes);
-            let outputs = v.tire_outputs();
-            for i in 0..4 {
-                let pose = WheelPose::of(&inputs[i]);
-                planes[i] =
-                    contacts[i].plane(&road, &pose, outputs[i].contact.a, outputs[i].contact.b);
-            }
+            v.update_planes(&road, &mut contacts, &mut planes);
             if v.step(RING_STEP_S, &controls, &planes).is_err() {
                 break;
             }
         }
-        simulated += v.time();
-    }
-    simulated / clock.spent()
+        v.time()
+    })
 }

@@ -17,9 +17,10 @@ pub fn brake_torque(capacity: f64, other: f64, omega: f64, inertia: f64, tau: f6
     stick.clamp(-capacity, capacity)
 }
 
-/// Exact update of a first-order lag `x' = (target − x)/tau` over a step `h`.
-pub fn lag_update(x: f64, target: f64, tau: f64, h: f64) -> f64 {
-    x + (1.0 - (-h / tau).exp()) * (target - x)
+/// Gain of the exact update of a first-order lag `x' = (target − x)/tau` over a step `h`:
+/// x ← x + gain·(target − x), gain = 1 − e^(−h/tau).
+pub fn lag_gain(tau: f64, h: f64) -> f64 {
+    -(-h / tau).exp_m1()
 }
 
 #[cfg(test)]

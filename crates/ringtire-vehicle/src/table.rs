@@ -17,8 +17,12 @@ pub struct Table {
     slope: Vec<f64>,
     /// Straight lines between the points instead of PCHIP (input schedules).
     linear: bool,
+    /// Per interval i, the cubic y = y_i + d (c₁ + d (c₂ + d c₃)) in d = x − x_i: the
+    /// Hermite form expanded once at construction.
+    cubic: Vec<[f64; 3]>,
+    /// 1 / spacing when the points are equally spaced (O(1) interval index), else 0.
+    inv_spacing: f64,
 }
-
 impl Table {
     /// Build a table; `name` is the file key reported when the data are wrong.
     pub fn new(name: &str, x: Vec<f64>, y: Vec<f64>) -> Result<Self, VehicleError> {
@@ -56,12 +60,60 @@ impl Table {
                 (w0 + w1) / (w0 / d0 + w1 / d1)
             };
         }
-        Ok(Self {
+        let mut t = Self {
             x,
             y,
             slope,
             linear: false,
-        })
+            cubic: Vec::new(),
+            inv_spacing: 0.0,
+        };
+        t.expand();
+        Ok(t)
+    }
+
+    /// Fill the per-interval coefficients and the uniform-grid index from x, y, slope.
+    fn expand(&mut self) {
+        let n = self.x.len();
+        self.cubic = (0..n - 1)
+            .map(|i| {
+                let h = self.x[i + 1] - self.x[i];
+                let secant = (self.y[i + 1] - self.y[i]) / h;
+                if self.linear {
+                    return [secant, 0.0, 0.0];
+                }
+                // Cubic Hermite on [x_i, x_i + h] with end slopes m₀, m₁ in powers of d.
+                let (m0, m1) = (self.slope[i], self.slope[i + 1]);
+                [
+                    m0,
+                    (3.0 * secant - 2.0 * m0 - m1) / h,
+                    (m0 + m1 - 2.0 * secant) / (h * h),
+                ]
+            })
+            .collect();
+        let spacing = (self.x[n - 1] - self.x[0]) / (n - 1) as f64;
+        let uniform = self
+            .x
+            .windows(2)
+            .all(|w| ((w[1] - w[0]) - spacing).abs() <= 1e-9 * spacing);
+        self.inv_spacing = if uniform { 1.0 / spacing } else { 0.0 };
+    }
+
+    /// The interval i with x_i ≤ x < x_{i+1}, for x strictly inside the table.
+    fn interval(&self, x: f64) -> usize {
+        let last = self.x.len() - 2;
+        if self.inv_spacing > 0.0 {
+            // Equal spacing: the index from the position, corrected by one for rounding.
+            let mut i = (((x - self.x[0]) * self.inv_spacing) as usize).min(last);
+            if x < self.x[i] {
+                i -= 1;
+            } else if i < last && x >= self.x[i + 1] {
+                i += 1;
+            }
+            i
+        } else {
+            self.x.partition_point(|v| *v <= x) - 1
+        }
     }
 
     /// A table with straight lines between the points (time schedules of inputs),
@@ -72,6 +124,7 @@ impl Table {
         let n = t.x.len();
         t.slope[0] = 0.0;
         t.slope[n - 1] = 0.0;
+        t.expand();
         Ok(t)
     }
 
@@ -102,35 +155,13 @@ impl Table {
                 self.slope[n - 1],
             );
         }
-        let i = match self.x.binary_search_by(|v| v.total_cmp(&x)) {
-            Ok(i) => return (self.y[i], self.slope[i]),
-            Err(i) => i - 1,
-        };
-        let h = self.x[i + 1] - self.x[i];
-        let s = (x - self.x[i]) / h;
-        if self.linear {
-            let secant = (self.y[i + 1] - self.y[i]) / h;
-            return (self.y[i] + secant * (x - self.x[i]), secant);
-        }
-        let (y0, y1, m0, m1) = (
-            self.y[i],
-            self.y[i + 1],
-            self.slope[i] * h,
-            self.slope[i + 1] * h,
-        );
-        // Cubic Hermite basis.
-        let s2 = s * s;
-        let s3 = s2 * s;
-        let value = (2.0 * s3 - 3.0 * s2 + 1.0) * y0
-            + (s3 - 2.0 * s2 + s) * m0
-            + (-2.0 * s3 + 3.0 * s2) * y1
-            + (s3 - s2) * m1;
-        let dvalue = ((6.0 * s2 - 6.0 * s) * y0
-            + (3.0 * s2 - 4.0 * s + 1.0) * m0
-            + (-6.0 * s2 + 6.0 * s) * y1
-            + (3.0 * s2 - 2.0 * s) * m1)
-            / h;
-        (value, dvalue)
+        let i = self.interval(x);
+        let [c1, c2, c3] = self.cubic[i];
+        let d = x - self.x[i];
+        (
+            self.y[i] + d * (c1 + d * (c2 + d * c3)),
+            c1 + d * (2.0 * c2 + 3.0 * d * c3),
+        )
     }
 
     /// Value at `x`.
@@ -179,6 +210,59 @@ mod tests {
         let (_, l) = t.eval(-1e-9);
         let (_, r) = t.eval(1e-9);
         assert!((l - r).abs() < 1e-3 * l.abs());
+    }
+
+    /// Independent reference: the cubic Hermite basis in s = (x − x_i)/h on interval i.
+    fn hermite(t: &Table, x: f64) -> (f64, f64) {
+        let i = (0..t.x.len() - 1)
+            .find(|&i| x < t.x[i + 1])
+            .unwrap_or(t.x.len() - 2);
+        let h = t.x[i + 1] - t.x[i];
+        let s = (x - t.x[i]) / h;
+        let (y0, y1, m0, m1) = (t.y[i], t.y[i + 1], t.slope[i] * h, t.slope[i + 1] * h);
+        let (s2, s3) = (s * s, s * s * s);
+        let v = (2.0 * s3 - 3.0 * s2 + 1.0) * y0
+            + (s3 - 2.0 * s2 + s) * m0
+            + (-2.0 * s3 + 3.0 * s2) * y1
+            + (s3 - s2) * m1;
+        let dv = ((6.0 * s2 - 6.0 * s) * y0
+            + (3.0 * s2 - 4.0 * s + 1.0) * m0
+            + (-6.0 * s2 + 6.0 * s) * y1
+            + (3.0 * s2 - 2.0 * s) * m1)
+            / h;
+        (v, dv)
+    }
+
+    #[test]
+    fn expanded_cubics_match_the_hermite_basis_on_equal_and_unequal_spacing() {
+        let camber = [0.94, 0.76, 0.54, 0.28, 0.0, -0.32, -0.66, -1.04, -1.46];
+        let travel: Vec<f64> = (0..9).map(|k| -0.08 + 0.02 * k as f64).collect();
+        let damper_x = vec![
+            -1.0, -0.52, -0.3, -0.2, -0.1, -0.05, 0.0, 0.05, 0.1, 0.2, 0.3,
+        ];
+        let damper_y = vec![
+            -1300.0, -850.0, -600.0, -450.0, -260.0, -150.0, 0.0, 75.0, 130.0, 220.0, 290.0,
+        ];
+        let uniform = Table::new("camber", travel, camber.to_vec()).unwrap();
+        let unequal = Table::new("damper", damper_x, damper_y).unwrap();
+        assert!(uniform.inv_spacing > 0.0 && unequal.inv_spacing == 0.0);
+        for t in [&uniform, &unequal] {
+            let (lo, hi) = t.domain();
+            for k in 0..=4000 {
+                let x = lo + (hi - lo) * k as f64 / 4000.0;
+                let (y, dy) = t.eval(x);
+                let (yr, dyr) = hermite(t, x);
+                let scale = t.y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                assert!((y - yr).abs() <= 1e-12 * scale, "value at {x}: {y} vs {yr}");
+                assert!((dy - dyr).abs() <= 1e-9 * scale / (hi - lo), "slope at {x}");
+            }
+            for (&x, &y) in t.x.iter().zip(&t.y) {
+                assert!(
+                    (t.value(x) - y).abs() <= 1e-12 * y.abs().max(1.0),
+                    "node {x}"
+                );
+            }
+        }
     }
 
     #[test]

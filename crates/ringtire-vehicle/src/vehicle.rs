@@ -25,7 +25,7 @@
 // Loops over the four wheels index several per-wheel arrays at once.
 #![allow(clippy::needless_range_loop)]
 
-use crate::brakes::{brake_torque, lag_update};
+use crate::brakes::{brake_torque, lag_gain};
 use crate::driveline::{Gearbox, drive_torque};
 use crate::error::VehicleError;
 use crate::params::VehicleParams;
@@ -34,6 +34,8 @@ use crate::suspension::{anti_roll_bar, elastic_force, kinematics, spring_preload
 use nalgebra::{SMatrix, SVector, UnitQuaternion};
 use ringtire_control::Measurements;
 use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
+use ringtire_road::Road;
+use ringtire_tire::envelope::{RoadContact, WheelPose};
 use ringtire_tire::{EffectivePlane, Tire, TireInput, TireOutput};
 use std::cell::Cell;
 
@@ -605,8 +607,12 @@ impl<T: Tire> Vehicle<T> {
             rack,
             ..Default::default()
         };
-        let mut mass = SMatrix::<f64, 10, 10>::zeros();
-        let mut rhs = SVector::<f64, 10>::zeros();
+        // The travel block of the 10 × 10 mass matrix is diagonal (each unsprung mass moves
+        // on its own path), so the body block is solved through its Schur complement:
+        // [A B; Bᵀ D] with B's column i = mᵢ uᵢ, uᵢ = (eᵢ, rᵢ × eᵢ), D = diag(mᵢ eᵢ·eᵢ).
+        let mut path = [SVector::<f64, 6>::zeros(); 4];
+        let mut path_norm = [0.0; 4];
+        let mut q_travel = [0.0; 4];
         let ms = p.mass.mass;
         let inertia = SMatrix::<f64, 3, 3>::new(
             p.mass.ixx,
@@ -715,37 +721,42 @@ impl<T: Tire> Vehicle<T> {
             force += f_B + mi * g_B - mi * ci;
             moment += r.cross(&(f_B + mi * g_B)) + m_B - mi * r.cross(&(wv + ci));
             let re = r.cross(&e);
-            for k in 0..3 {
-                mass[(k, 6 + i)] = mi * e[k];
-                mass[(6 + i, k)] = mi * e[k];
-                mass[(3 + k, 6 + i)] = mi * re[k];
-                mass[(6 + i, 3 + k)] = mi * re[k];
-            }
-            mass[(6 + i, 6 + i)] = mi * e.dot(&e);
+            path[i] = SVector::<f64, 6>::new(e.x, e.y, e.z, re.x, re.y, re.z);
+            path_norm[i] = e.dot(&e);
             let axle = p.axle(i);
             let q_susp =
                 elastic_force(axle, c.spring_preload, st.travel[i], st.travel_rate[i]) + arb[i];
-            rhs[6 + i] =
+            q_travel[i] =
                 (f_B + mi * g_B).dot(&e) + m_B.dot(&kin.drot_ds) + q_susp - mi * e.dot(&(wv + ci));
         }
         force -= m_total * wv;
+        let mut schur = SMatrix::<f64, 6, 6>::zeros();
         for r in 0..3 {
             for k in 0..3 {
-                mass[(r, k)] = if r == k { m_total } else { 0.0 };
-                mass[(r, 3 + k)] = -coupling[(r, k)];
-                mass[(3 + r, k)] = coupling[(r, k)];
-                mass[(3 + r, 3 + k)] = rot[(r, k)];
+                schur[(r, k)] = if r == k { m_total } else { 0.0 };
+                schur[(r, 3 + k)] = -coupling[(r, k)];
+                schur[(3 + r, k)] = coupling[(r, k)];
+                schur[(3 + r, 3 + k)] = rot[(r, k)];
             }
-            rhs[r] = force[r];
-            rhs[3 + r] = moment[r];
         }
-        let accel = match mass.cholesky() {
+        let mut rhs =
+            SVector::<f64, 6>::new(force.x, force.y, force.z, moment.x, moment.y, moment.z);
+        // S = A − B D⁻¹ Bᵀ, right-hand side f − B D⁻¹ g.
+        for i in 0..4 {
+            let (u, n) = (&path[i], path_norm[i]);
+            schur -= (self.corners[i].mass / n) * u * u.transpose();
+            rhs -= (q_travel[i] / n) * u;
+        }
+        let accel = match schur.cholesky() {
             Some(ch) => ch.solve(&rhs),
-            None => SVector::<f64, 10>::from_element(f64::NAN),
+            None => SVector::<f64, 6>::from_element(f64::NAN),
         };
+        for i in 0..4 {
+            let mi = self.corners[i].mass;
+            ev.travel_accel[i] = (q_travel[i] - mi * path[i].dot(&accel)) / (mi * path_norm[i]);
+        }
         ev.body_accel = Vec3::new(accel[0], accel[1], accel[2]);
         ev.body_ang_accel = Vec3::new(accel[3], accel[4], accel[5]);
-        ev.travel_accel = [accel[6], accel[7], accel[8], accel[9]];
         ev
     }
 
@@ -813,21 +824,21 @@ impl<T: Tire> Vehicle<T> {
             (st.q_EB * UnitQuaternion::from_scaled_axis(h * st.w_B)).into_inner(),
         );
         let p = &self.params;
+        let brake_gain = lag_gain(p.brakes.lag, h);
+        let compliance_gain = [
+            lag_gain(p.front.compliance.lag, h),
+            lag_gain(p.rear.compliance.lag, h),
+        ];
         for i in 0..4 {
             let target = if controls.brake_pressure[i].is_finite() {
                 controls.brake_pressure[i].clamp(0.0, p.brakes.max_pressure)
             } else {
                 0.0
             };
-            st.brake_pressure[i] = lag_update(st.brake_pressure[i], target, p.brakes.lag, h);
+            st.brake_pressure[i] += brake_gain * (target - st.brake_pressure[i]);
             let c = ev.tire[i].contact;
-            let tau = p.axle(i).compliance.lag;
-            let f = &mut st.compliance_force[i];
-            *f = Vec3::new(
-                lag_update(f.x, c.fx, tau, h),
-                lag_update(f.y, c.fy, tau, h),
-                lag_update(f.z, c.mz, tau, h),
-            );
+            st.compliance_force[i] +=
+                compliance_gain[i / 2] * (Vec3::new(c.fx, c.fy, c.mz) - st.compliance_force[i]);
         }
         self.time += h;
         let speed = self.measurements().speed;
@@ -946,7 +957,29 @@ impl<T: Tire> Vehicle<T> {
 
     /// The tire inputs of the current state on `planes` (FL, FR, RL, RR).
     pub fn tire_inputs(&self, planes: &[EffectivePlane; 4]) -> [TireInput; 4] {
-        std::array::from_fn(|i| self.tire_input(i, &self.state, planes[i], [0.0; 2]))
+        let st = &self.state;
+        let kins = std::array::from_fn(|i| self.kin(i, st.travel[i]));
+        let (steer, camber, _, _) = self.wheel_angles_with(st, &kins);
+        std::array::from_fn(|i| {
+            self.tire_input_with(i, st, planes[i], [0.0; 2], steer[i], camber[i], &kins[i])
+        })
+    }
+
+    /// Update `planes` (FL, FR, RL, RR) to the effective road planes under the wheels at
+    /// the current state: each wheel's `contacts` entry (enveloping model or single point)
+    /// at the wheel's pose, with the contact-patch size of the last tire outputs. Call it
+    /// before each [`Self::step`].
+    pub fn update_planes<R: Road + ?Sized>(
+        &self,
+        road: &R,
+        contacts: &mut [RoadContact; 4],
+        planes: &mut [EffectivePlane; 4],
+    ) {
+        let inputs = self.tire_inputs(planes);
+        for i in 0..4 {
+            let c = self.sample.tire[i].contact;
+            planes[i] = contacts[i].plane(road, &WheelPose::of(&inputs[i]), c.a, c.b);
+        }
     }
 
     pub(crate) fn state_mut(&mut self) -> &mut ChassisState {

@@ -5,7 +5,7 @@
 mod common;
 
 use common::{channel, default_file, flat};
-use ringtire_tire::envelope::{EnvelopeParams, RoadContact, WheelPose};
+use ringtire_tire::envelope::{EnvelopeParams, RoadContact};
 use ringtire_tire::{RigidRing, RingOverrides};
 use ringtire_vehicle::{Controls, InitialConditions, Vehicle};
 
@@ -159,11 +159,9 @@ fn a_rough_road_run_with_enveloping_stays_finite() {
     };
     let mut v = Vehicle::new(params, tire, init, &flat()).unwrap();
     let road = Iso8608::bad_asphalt(1).generate();
-    let mut contacts: Vec<RoadContact> = v
-        .tire_outputs()
-        .iter()
-        .map(|o| RoadContact::enveloping(cams, o.contact.b).expect("enveloper"))
-        .collect();
+    let mut contacts: [RoadContact; 4] = std::array::from_fn(|i| {
+        RoadContact::enveloping(cams, v.tire_outputs()[i].contact.b).expect("enveloper")
+    });
     let mut planes = flat();
     let controls = Controls {
         steering_wheel_angle: 0.1,
@@ -173,12 +171,7 @@ fn a_rough_road_run_with_enveloping_stays_finite() {
     let static_fz: f64 = v.tire_outputs().iter().map(|o| o.contact.fz).sum::<f64>() / 4.0;
     let mut fz_max = 0.0f64;
     for _ in 0..(3.0 / STEP_S) as usize {
-        let inputs = v.tire_inputs(&planes);
-        let outputs = v.tire_outputs();
-        for i in 0..4 {
-            let pose = WheelPose::of(&inputs[i]);
-            planes[i] = contacts[i].plane(&road, &pose, outputs[i].contact.a, outputs[i].contact.b);
-        }
+        v.update_planes(&road, &mut contacts, &mut planes);
         v.step(STEP_S, &controls, &planes).expect("finite run");
         for o in v.tire_outputs() {
             assert!(o.contact.fz.is_finite() && o.contact.fz >= 0.0);

@@ -5,7 +5,7 @@
 
 use ringtire_core::Channel;
 use ringtire_road::AnyRoad;
-use ringtire_tire::envelope::{RoadContact, WheelPose};
+use ringtire_tire::envelope::RoadContact;
 use ringtire_tire::{EffectivePlane, Tire};
 use ringtire_vehicle::{
     InitialConditions, Maneuver, ManeuverConfig, Vehicle, VehicleSection, WHEELS, load_vehicle,
@@ -52,13 +52,8 @@ struct VehicleExperiment<T: Tire> {
 impl<T: Tire> VehicleExperiment<T> {
     /// The effective planes under the wheels at the current state.
     fn update_planes(&mut self) {
-        let inputs = self.vehicle.tire_inputs(&self.planes);
-        let outputs = self.vehicle.tire_outputs();
-        for i in 0..4 {
-            let pose = WheelPose::of(&inputs[i]);
-            let c = outputs[i].contact;
-            self.planes[i] = self.contacts[i].plane(&self.road, &pose, c.a, c.b);
-        }
+        self.vehicle
+            .update_planes(&self.road, &mut self.contacts, &mut self.planes);
     }
 }
 
