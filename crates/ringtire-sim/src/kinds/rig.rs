@@ -1,6 +1,6 @@
-//! The fixed-axle tire rig (`[rig]`, `ringtire_tire::Rig`) as an [`Experiment`]: before
-//! each step the road contact turns the road under the wheel into the effective plane the
-//! rig holds over the step.
+//! The fixed-axle tire rig (`[rig]`, `ringtire_tire::Rig`) as an [`Experiment`]: in each
+//! step the road contact turns the road under the wheel into the effective plane at the
+//! wheel's positions at RK4's stage times (`Rig::step_on`).
 
 use ringtire_core::{Channel, OdeState};
 use ringtire_road::AnyRoad;
@@ -16,10 +16,6 @@ use crate::pipeline::{KindMetrics, Setup};
 use crate::recording::Recording;
 use crate::scenario::Scenario;
 
-/// The contact size handed to the enveloping model is refreshed this often [s]: the cam
-/// spacing l_s = p_ls·2a(Fz) follows the load with at most this lag.
-const PATCH_REFRESH_S: f64 = 1e-3;
-
 /// Channels of the rig's own state after the tire's (see `ringtire_tire::rig`).
 const RIG_STATE_NAMES: [&str; 4] = ["rig.omega", "rig.axle_z", "rig.axle_vz", "rig.travel"];
 
@@ -31,32 +27,17 @@ struct RigExperiment<T: Tire> {
     rig: Rig<T>,
     road: AnyRoad,
     contact: RoadContact,
-    plane: EffectivePlane,
-    patch: (f64, f64),
-    since_refresh_s: f64,
     state_names: Vec<String>,
     warnings: Vec<String>,
 }
 
 impl<T: Tire> RigExperiment<T> {
-    /// The pose of the wheel carrier now.
-    fn pose(&self) -> WheelPose {
-        WheelPose::of(&self.rig.input())
-    }
-
-    /// Contact half-length and half-width at the current state.
-    fn patch_now(&self) -> (f64, f64) {
+    /// Put the effective plane under the wheel's current position (for the first sample).
+    fn place_plane(&mut self) {
         let c = self.rig.output().contact;
-        (c.a, c.b)
-    }
-
-    /// Move the effective plane to the wheel's current position.
-    fn update_plane(&mut self) {
-        let pose = self.pose();
-        self.plane = self
-            .contact
-            .plane(&self.road, &pose, self.patch.0, self.patch.1);
-        self.rig.set_plane(self.plane);
+        let pose = WheelPose::of(&self.rig.input());
+        let plane = self.contact.plane(&self.road, &pose, c.a, c.b);
+        self.rig.set_plane(plane);
     }
 }
 
@@ -76,21 +57,16 @@ impl<T: Tire> Experiment for RigExperiment<T> {
     }
 
     fn step(&mut self, h: f64) -> Result<(), ModelError> {
-        self.since_refresh_s += h;
-        if self.since_refresh_s >= PATCH_REFRESH_S - 1e-12 {
-            self.patch = self.patch_now();
-            self.since_refresh_s = 0.0;
-        }
-        self.update_plane();
-        self.rig.step(h);
+        self.rig.step_on(&mut self.contact, &self.road, h);
         Ok(())
     }
 
     fn sample(&mut self, out: &mut [f64]) {
         let n = out.len() - 3;
         self.rig.sample(&mut out[..n]);
-        let nz = self.plane.n_R_E;
-        out[n] = self.plane.p_ER_E.z;
+        let plane = self.rig.plane();
+        let nz = plane.n_R_E;
+        out[n] = plane.p_ER_E.z;
         // Slopes of the plane z = tan βy·x + tan βx·y, normal ∝ (−tan βy, −tan βx, 1):
         // βy rises forward (−n_x/n_z), βx rises to the left (−n_y/n_z).
         out[n + 1] = (-nz.x / nz.z).atan();
@@ -139,14 +115,10 @@ pub fn build<T: Tire + 'static>(
         rig,
         road,
         contact,
-        plane: EffectivePlane::level(0.0),
-        patch: (0.0, 0.0),
-        since_refresh_s: 0.0,
         state_names,
         warnings,
     };
-    exp.patch = exp.patch_now();
-    exp.update_plane();
+    exp.place_plane();
     let delta = scenario.analysis.baseline.is_some();
     let time_channels = TIME_CHANNELS
         .iter()

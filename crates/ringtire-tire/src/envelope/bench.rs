@@ -2,7 +2,7 @@
 //! the rigid-ring tire rolling over the seed's oblique cleat through the 3D enveloping
 //! model (seed Figs. 7–8: 10 mm cleat at 43.5°, 39 km/h, Fz 4000 N, TNO 205/60R15).
 
-use super::{EnvelopeParams, RoadContact, WheelPose};
+use super::{EnvelopeParams, RoadContact};
 use crate::{EffectivePlane, Rig, RigConfig, RigidRing, RingOverrides};
 use ringtire_core::Stopwatch;
 use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
@@ -10,14 +10,13 @@ use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
 /// The tire of the seed's validation, embedded so the benchmark needs no files.
 const TIR: &str = include_str!("../../../../data/tir/TNO_car205_60R15.tir");
 
-/// Integration step [s], as in `scenarios/oblique_cleat_39kph.toml`.
-pub const STEP_S: f64 = 5e-4;
+/// Integration step [s], as in `scenarios/oblique_cleat_39kph.toml`: with the road
+/// input at RK4's stage positions ([`Rig::step_on`]) 1 ms changes every peak-to-peak
+/// value by < 0.3 % against 0.25 ms (test `oblique_cleat_rig_converges_at_one_ms`).
+pub const STEP_S: f64 = 1e-3;
 
 /// Simulated time of one run [s]: settle, cross the cleat at 1 m, ring out.
 const RUN_S: f64 = 0.6;
-
-/// The contact size handed to the cams is refreshed this often [s].
-const PATCH_REFRESH_S: f64 = 1e-3;
 
 /// The seed's oblique cleat: 10 mm high, 20 mm long (length assumed, the seed gives
 /// only the height), at 43.5° to the axle, leading edge at x = 1 m.
@@ -35,7 +34,7 @@ pub fn seed_oblique_cleat() -> Obstacle {
 
 /// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of
 /// the rig with the rigid-ring TNO 205/60R15 over the oblique cleat with 10 × 10 cams,
-/// step 0.5 ms, axle held at the height of 4000 N hub load, repeated for about 1.5 s.
+/// step 1 ms, axle held at the height of 4000 N hub load, repeated for about 1.5 s.
 pub fn rig_oblique_cleat_rtf() -> f64 {
     let mf = ringtire_mf::MagicFormula::from_tir_str(TIR, "TNO_car205_60R15.tir")
         .expect("embedded .tir parses");
@@ -52,7 +51,6 @@ pub fn rig_oblique_cleat_rtf() -> f64 {
     let fixed: RigConfig =
         toml::from_str(&format!("speed_kmh = 39.0\naxle_height_m = {height}")).expect("rig table");
     let steps = (RUN_S / STEP_S) as usize;
-    let refresh = (PATCH_REFRESH_S / STEP_S).round().max(1.0) as usize;
 
     let clock = Stopwatch::start();
     let mut simulated = 0.0;
@@ -61,16 +59,8 @@ pub fn rig_oblique_cleat_rtf() -> f64 {
             Rig::new(tire.clone(), fixed.clone(), EffectivePlane::level(0.0)).expect("rig");
         let mut contact =
             RoadContact::enveloping(params, settle.output().contact.b).expect("enveloper builds");
-        let (mut a, mut b) = (0.0, 0.0);
-        for i in 0..steps {
-            if i % refresh == 0 {
-                let c = rig.output().contact;
-                (a, b) = (c.a, c.b);
-            }
-            let input = rig.input();
-            let pose = WheelPose::of(&input);
-            rig.set_plane(contact.plane(&road, &pose, a, b));
-            rig.step(STEP_S);
+        for _ in 0..steps {
+            rig.step_on(&mut contact, &road, STEP_S);
         }
         simulated += rig.time();
     }

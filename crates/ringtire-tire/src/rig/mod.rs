@@ -5,8 +5,11 @@
 //! The rig integrates the tyre's state together with the rim spin Ω, the axle height and
 //! the distance travelled, with the classical RK4 at the step the caller chooses
 //! (`docs/rigid-ring.md` explains the choice). The effective road plane is an input of
-//! every step ([`Rig::set_plane`]), so an enveloping model can feed it; on a flat road it
-//! is the level plane z = 0.
+//! every step: held over the step ([`Rig::set_plane`], the level plane z = 0 on a flat
+//! road), or, over an uneven road, evaluated by the road contact (enveloping model) at
+//! the wheel's positions at the start, middle and end of the step — RK4's stage times —
+//! and interpolated between them ([`Rig::step_on`]), so the road input is as accurate
+//! as the integrator.
 //!
 //! The brake is a friction torque: while the wheel spins it opposes the spin with its
 //! capacity; once the spin reaches zero the rim is locked (exactly Ω = 0) for as long as
@@ -15,12 +18,17 @@
 mod bench;
 mod config;
 
+use std::cell::Cell;
+
+use nalgebra::Unit;
 use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
+use ringtire_road::Road;
 
 pub use bench::{RECOMMENDED_STEP_S, rig_flat_rtf};
 pub use config::{AxleSupport, RigConfig, Schedule, Spin, Surface};
 
 use crate::TireError;
+use crate::envelope::{RoadContact, WheelPose};
 use crate::tire::{EffectivePlane, Tire, TireInput, TireOutput};
 
 /// Extra states of the rig after the tyre's: rim spin Ω [rad/s], axle height z [m],
@@ -36,7 +44,13 @@ pub struct Rig<T: Tire> {
     /// Total spin inertia: rim + the tyre's rim share [kg m²].
     spin_inertia: f64,
     pressure: f64,
-    plane: EffectivePlane,
+    plane: PlanePath,
+    /// Contact half-length and half-width of the last tyre evaluation [m] (the estimate
+    /// of the patch at the end of the last step that the road contact is given).
+    patch: Cell<(f64, f64)>,
+    /// The carrier orientation at the last (slip angle, camber) [deg] asked for (the
+    /// schedules are mostly constant; the rotation costs two sine-cosine pairs).
+    orientation: Cell<((f64, f64), Rot3)>,
     state: Vec<f64>,
     time: f64,
     locked: bool,
@@ -44,9 +58,61 @@ pub struct Rig<T: Tire> {
     warnings: Vec<String>,
 }
 
-/// The rig's right-hand side for one step (plane, lock flag and schedules frozen).
+/// The rig's right-hand side for one step (plane path, lock flag and schedules frozen).
 struct RigSystem<'a, T: Tire> {
     rig: &'a Rig<T>,
+}
+
+/// The effective road plane over one step [t0, t0 + h]: its values at the start, the
+/// middle and the end, piecewise-linear in between (exact at RK4's stage times).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct PlanePath {
+    t0: f64,
+    h: f64,
+    start: EffectivePlane,
+    mid: EffectivePlane,
+    end: EffectivePlane,
+}
+
+impl PlanePath {
+    /// The same plane over every step.
+    fn held(plane: EffectivePlane) -> Self {
+        Self {
+            t0: 0.0,
+            h: 0.0,
+            start: plane,
+            mid: plane,
+            end: plane,
+        }
+    }
+
+    /// The plane at time `t`.
+    fn at(&self, t: f64) -> EffectivePlane {
+        // Stage times are t0, t0 + h/2 (twice), t0 + h; rounding of (t − t0)/h is snapped.
+        const SNAP: f64 = 1e-9;
+        let s = if self.h > 0.0 {
+            2.0 * ((t - self.t0) / self.h).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let (a, b, w) = if s <= 1.0 {
+            (&self.start, &self.mid, s)
+        } else {
+            (&self.mid, &self.end, s - 1.0)
+        };
+        if w < SNAP {
+            *a
+        } else if w > 1.0 - SNAP {
+            *b
+        } else {
+            EffectivePlane {
+                p_ER_E: a.p_ER_E.lerp(&b.p_ER_E, w),
+                n_R_E: Unit::new_normalize(a.n_R_E.lerp(&b.n_R_E, w)),
+                d_beta_y_dt: a.d_beta_y_dt + w * (b.d_beta_y_dt - a.d_beta_y_dt),
+                friction: a.friction + w * (b.friction - a.friction),
+            }
+        }
+    }
 }
 
 /// Kinematic inputs at one instant.
@@ -71,7 +137,9 @@ impl<T: Tire> Rig<T> {
             support,
             spin_inertia,
             pressure,
-            plane,
+            plane: PlanePath::held(plane),
+            patch: Cell::new((0.0, 0.0)),
+            orientation: Cell::new(((0.0, 0.0), Rot3::identity())),
             state: vec![0.0; n],
             time: 0.0,
             locked: false,
@@ -84,14 +152,22 @@ impl<T: Tire> Rig<T> {
 
     fn drive(&self, t: f64) -> Drive {
         let c = &self.config;
-        let alpha = c.slip_angle_deg.at(t).to_radians();
-        let gamma = c.camber_deg.at(t).to_radians();
-        Drive {
-            speed: c.speed_kmh.at(t) / 3.6,
+        let angles = (c.slip_angle_deg.at(t), c.camber_deg.at(t));
+        let (last, orientation) = self.orientation.get();
+        let orientation = if last == angles {
+            orientation
+        } else {
+            let (alpha, gamma) = (angles.0.to_radians(), angles.1.to_radians());
             // Heading yawed by −α from the travel direction (E x), then inclined by γ
             // about the wheel's forward axis.
-            orientation: Rot3::from_axis_angle(&Vec3::z_axis(), -alpha)
-                * Rot3::from_axis_angle(&Vec3::x_axis(), gamma),
+            let r = Rot3::from_axis_angle(&Vec3::z_axis(), -alpha)
+                * Rot3::from_axis_angle(&Vec3::x_axis(), gamma);
+            self.orientation.set((angles, r));
+            r
+        };
+        Drive {
+            speed: c.speed_kmh.at(t) / 3.6,
+            orientation,
         }
     }
 
@@ -103,7 +179,7 @@ impl<T: Tire> Rig<T> {
             r_EC: d.orientation,
             w_EC_E: Vec3::zeros(),
             omega_rim: omega,
-            plane: self.plane,
+            plane: self.plane.at(t),
             pressure: self.pressure,
         }
     }
@@ -118,7 +194,7 @@ impl<T: Tire> Rig<T> {
     fn initialise(&mut self) -> Result<(), TireError> {
         let n = T::State::LEN;
         let speed = self.drive(0.0).speed;
-        let ground = self.plane.p_ER_E.z;
+        let ground = self.plane.at(self.time).p_ER_E.z;
         // Spin from the rolling radius at the initial load (two fixed-point passes).
         let mut omega = 0.0;
         let mut z = match &self.support {
@@ -139,7 +215,10 @@ impl<T: Tire> Rig<T> {
             };
         }
         let input = self.input_at(0.0, omega, z, 0.0, 0.0);
-        self.tire.initial_state(&input).pack(&mut self.state[..n]);
+        let start = self.tire.initial_state(&input);
+        let c = self.tire.evaluate(&start, &input).1.contact;
+        self.patch.set((c.a, c.b));
+        start.pack(&mut self.state[..n]);
         self.state[n] = omega;
         self.state[n + 1] = z;
         self.state[n + 2] = 0.0;
@@ -148,7 +227,7 @@ impl<T: Tire> Rig<T> {
     }
 
     fn height_for_load(&self, fz: f64, omega: f64) -> Result<f64, TireError> {
-        let ground = self.plane.p_ER_E.z;
+        let ground = self.plane.at(self.time).p_ER_E.z;
         let (mut lo, mut hi) = (ground, ground + 2.0);
         if self.static_load(hi, omega) > fz {
             return Err(TireError::Config {
@@ -204,7 +283,64 @@ impl<T: Tire> Rig<T> {
         out.m_hub_E.dot(&(input.r_EC * Vec3::y())) + self.config.drive_torque_nm.at(t)
     }
 
-    /// Advance by `h` [s] with the current plane held over the step.
+    /// Advance by `h` [s] over `road`, seen through `contact`: the effective plane is
+    /// evaluated at the wheel's positions at the start, middle and end of the step (the
+    /// times at which RK4 evaluates the tyre) with the contact patch of the last tyre
+    /// evaluation, and interpolated in between. The end plane is the next step's start
+    /// plane. A held plane (one update per step) lags the road by half a step and makes
+    /// the road input first-order in h (`docs/enveloping.md`).
+    pub fn step_on<R: Road + ?Sized>(&mut self, contact: &mut RoadContact, road: &R, h: f64) {
+        let t0 = self.time;
+        let (a, b) = self.patch.get();
+        let start = if self.plane.h > 0.0 && self.plane.t0 + self.plane.h == t0 {
+            self.plane.end
+        } else {
+            contact.plane(road, &self.stage_pose(0.0), a, b)
+        };
+        let pose_mid = self.stage_pose(0.5 * h);
+        let pose_end = self.stage_pose(h);
+        let mut mid = contact.plane(road, &pose_mid, a, b);
+        let mut end = contact.plane(road, &pose_end, a, b);
+        let mut start = start;
+        if contact.enveloper().is_some() {
+            // dβy/dt consistent with the path of βy over the step: the derivative of the
+            // parabola through the three values (its Simpson integral over the step is
+            // exactly βy(end) − βy(start)), instead of the enveloper's slope of the
+            // piecewise-linear node grid, which RK4 would sample at three points.
+            let b0 = forward_slope(&start, &self.stage_pose(0.0));
+            let bm = forward_slope(&mid, &pose_mid);
+            let be = forward_slope(&end, &pose_end);
+            start.d_beta_y_dt = (-3.0 * b0 + 4.0 * bm - be) / h;
+            mid.d_beta_y_dt = (be - b0) / h;
+            end.d_beta_y_dt = (b0 - 4.0 * bm + 3.0 * be) / h;
+        }
+        self.plane = PlanePath {
+            t0,
+            h,
+            start,
+            mid,
+            end,
+        };
+        self.step(h);
+    }
+
+    /// The wheel's pose `tau` [s] after the current time, predicted from the schedules
+    /// (the travel by the trapezoidal rule, exact for a piecewise-linear speed within a
+    /// segment; the axle height at its current rate).
+    fn stage_pose(&self, tau: f64) -> WheelPose {
+        let n = T::State::LEN;
+        let (t, y) = (self.time, &self.state);
+        let now = self.input_of(t, y);
+        let d = self.drive(t + tau);
+        WheelPose {
+            p_EC_E: now.p_EC_E
+                + Vec3::new(0.5 * (now.v_EC_E.x + d.speed) * tau, 0.0, y[n + 2] * tau),
+            v_EC_E: Vec3::new(d.speed, 0.0, now.v_EC_E.z),
+            r_EC: d.orientation,
+        }
+    }
+
+    /// Advance by `h` [s] with the current plane (or the plane path of [`Self::step_on`]).
     pub fn step(&mut self, h: f64) {
         let n = T::State::LEN;
         let before = self.state[n];
@@ -261,9 +397,14 @@ impl<T: Tire> Rig<T> {
         }
     }
 
-    /// Replace the effective road plane used from the next step on.
+    /// Replace the effective road plane, held from the next step on.
     pub fn set_plane(&mut self, plane: EffectivePlane) {
-        self.plane = plane;
+        self.plane = PlanePath::held(plane);
+    }
+
+    /// The effective road plane at the current time.
+    pub fn plane(&self) -> EffectivePlane {
+        self.plane.at(self.time)
     }
 
     /// Simulated time [s].
@@ -411,6 +552,14 @@ impl<T: Tire> Rig<T> {
     }
 }
 
+/// Forward slope βy [rad] of `plane` along the heading of `pose` (positive rising).
+fn forward_slope(plane: &EffectivePlane, pose: &WheelPose) -> f64 {
+    let x = pose.r_EC * Vec3::x();
+    let (hx, hy) = (x.x, x.y);
+    let n = plane.n_R_E;
+    (-(n.x * hx + n.y * hy) / (n.z * hx.hypot(hy))).atan()
+}
+
 impl<T: Tire> System for RigSystem<'_, T> {
     fn len(&self) -> usize {
         T::State::LEN + RIG_STATES
@@ -421,6 +570,7 @@ impl<T: Tire> System for RigSystem<'_, T> {
         let n = T::State::LEN;
         let input = rig.input_of(t, y);
         let (ds, out) = rig.tire.evaluate(&T::State::unpack(&y[..n]), &input);
+        rig.patch.set((out.contact.a, out.contact.b));
         ds.pack(&mut dy[..n]);
         dy[n] = match rig.config.spin {
             Spin::Driven => 0.0,
