@@ -8,6 +8,7 @@
 
 use std::path::Path;
 
+use crate::table::read_columns;
 use crate::{Road, RoadError};
 
 /// What the profile does outside its x range.
@@ -67,61 +68,24 @@ impl TrackProfile {
         self
     }
 
-    /// Reads `x_m,z_left_m,z_right_m` from a CSV file (x strictly increasing, at least
-    /// two rows) shifted by `x_offset` [m]; held outside its range.
+    /// Reads the columns `x_m`, `z_left_m`, `z_right_m` of a CSV file (by name; x strictly
+    /// increasing, at least two rows) shifted by `x_offset` [m]; held outside its range.
     pub fn from_csv(path: &Path, x_offset: f64, track_width: f64) -> Result<Self, RoadError> {
         let data = |line: usize, message: String| RoadError::Data {
             path: path.to_path_buf(),
             line,
             message,
         };
-        let mut reader = csv::ReaderBuilder::new()
-            .trim(csv::Trim::All)
-            .comment(Some(b'#'))
-            .from_path(path)
-            .map_err(|e| data(0, e.to_string()))?;
-        let header = reader
-            .headers()
-            .map_err(|e| data(1, e.to_string()))?
-            .clone();
-        let expected = ["x_m", "z_left_m", "z_right_m"];
-        if header.iter().collect::<Vec<_>>() != expected {
-            return Err(data(
-                1,
-                format!(
-                    "header must be `x_m,z_left_m,z_right_m`, got `{}`",
-                    header.iter().collect::<Vec<_>>().join(",")
-                ),
-            ));
-        }
         let (mut xs, mut left, mut right) = (Vec::new(), Vec::new(), Vec::new());
-        for record in reader.records() {
-            let record = record.map_err(|e| {
-                let line = e.position().map_or(0, |p| p.line() as usize);
-                data(line, e.to_string())
-            })?;
-            let line = record.position().map_or(0, |p| p.line() as usize);
-            let mut v = [0.0; 3];
-            for (k, field) in record.iter().enumerate() {
-                v[k] = field
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|x| x.is_finite())
-                    .ok_or_else(|| {
-                        data(
-                            line,
-                            format!("`{}` must be a finite number, got `{field}`", expected[k]),
-                        )
-                    })?;
-            }
+        for (line, [x, zl, zr]) in read_columns(path, ["x_m", "z_left_m", "z_right_m"])? {
             if let Some(&last) = xs.last()
-                && v[0] + x_offset <= last
+                && x + x_offset <= last
             {
                 return Err(data(line, "x_m must increase strictly".into()));
             }
-            xs.push(v[0] + x_offset);
-            left.push(v[1]);
-            right.push(v[2]);
+            xs.push(x + x_offset);
+            left.push(zl);
+            right.push(zr);
         }
         if xs.len() < 2 {
             return Err(data(0, "needs at least two rows".into()));

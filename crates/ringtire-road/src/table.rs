@@ -7,6 +7,19 @@ use crate::RoadError;
 
 /// Reads the `x_m` and `y_m` columns of a CSV file (other columns are ignored).
 pub fn read_points(path: &Path) -> Result<Vec<(f64, f64)>, RoadError> {
+    Ok(read_columns(path, ["x_m", "y_m"])?
+        .into_iter()
+        .map(|(_, [x, y])| (x, y))
+        .collect())
+}
+
+/// Reads the named columns of a CSV file (found by name in its header; other columns are
+/// ignored; `#` starts a comment line), each value a finite number: rows as (line, values).
+/// Errors name the file and line.
+pub fn read_columns<const N: usize>(
+    path: &Path,
+    names: [&str; N],
+) -> Result<Vec<(usize, [f64; N])>, RoadError> {
     let data = |line: usize, message: String| RoadError::Data {
         path: path.to_path_buf(),
         line,
@@ -14,14 +27,16 @@ pub fn read_points(path: &Path) -> Result<Vec<(f64, f64)>, RoadError> {
     };
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
+        .comment(Some(b'#'))
         .from_path(path)
         .map_err(|e| data(0, e.to_string()))?;
     let header = reader
         .headers()
         .map_err(|e| data(1, e.to_string()))?
         .clone();
-    let column = |name: &str| {
-        header.iter().position(|h| h == name).ok_or_else(|| {
+    let mut index = [0; N];
+    for (i, name) in index.iter_mut().zip(names) {
+        *i = header.iter().position(|h| h == name).ok_or_else(|| {
             data(
                 1,
                 format!(
@@ -29,17 +44,17 @@ pub fn read_points(path: &Path) -> Result<Vec<(f64, f64)>, RoadError> {
                     header.iter().collect::<Vec<_>>().join(",")
                 ),
             )
-        })
-    };
-    let (ix, iy) = (column("x_m")?, column("y_m")?);
-    let mut points = Vec::new();
+        })?;
+    }
+    let mut rows = Vec::new();
     for record in reader.records() {
         let record = record
             .map_err(|e| data(e.position().map_or(0, |p| p.line() as usize), e.to_string()))?;
         let line = record.position().map_or(0, |p| p.line() as usize);
-        let value = |i: usize, name: &str| {
+        let mut values = [0.0; N];
+        for ((v, &i), name) in values.iter_mut().zip(&index).zip(names) {
             let field = record.get(i).unwrap_or("");
-            field
+            *v = field
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
@@ -48,11 +63,11 @@ pub fn read_points(path: &Path) -> Result<Vec<(f64, f64)>, RoadError> {
                         line,
                         format!("`{name}` must be a finite number, got `{field}`"),
                     )
-                })
-        };
-        points.push((value(ix, "x_m")?, value(iy, "y_m")?));
+                })?;
+        }
+        rows.push((line, values));
     }
-    Ok(points)
+    Ok(rows)
 }
 
 /// Writes `header` and `rows` (already formatted fields) as CSV to `path`, atomically.

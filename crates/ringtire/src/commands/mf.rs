@@ -241,36 +241,22 @@ mod tests {
 
     #[test]
     fn errors_name_file_line_and_column() {
-        let e = evaluate(&tyre(), "fz_N,kappa,alpha_rad,gamma_rad\n", "c.csv").unwrap_err();
-        assert!(e.contains("c.csv:1") && e.contains("vx_mps"), "{e}");
-        let e = evaluate(
-            &tyre(),
-            "fz_N,kappa,alpha_rad,gamma_rad,vx_mps\n4000,x,0,0,10\n",
-            "c.csv",
-        )
-        .unwrap_err();
-        assert!(e.contains("c.csv:2") && e.contains("kappa"), "{e}");
-        let e = evaluate(
-            &tyre(),
-            "fz_N,kappa,alpha_rad,gamma_rad,vx_mps\n4000,NaN,0,0,10\n",
-            "c.csv",
-        )
-        .unwrap_err();
-        assert!(e.contains("kappa"), "{e}");
-        let e = evaluate(
-            &tyre(),
-            "fz_N,kappa,alpha_rad,gamma_rad,vx_mps\n-5,0,0,0,10\n",
-            "c.csv",
-        )
-        .unwrap_err();
-        assert!(e.contains("fz_N"), "{e}");
-        let e = evaluate(
-            &tyre(),
-            "fz_N,kappa,alpha_rad,gamma_rad,vx_mps\n4000,0,0,10\n",
-            "c.csv",
-        )
-        .unwrap_err();
-        assert!(e.contains("c.csv:2"), "{e}");
+        const HEADER: &str = "fz_N,kappa,alpha_rad,gamma_rad,vx_mps\n";
+        // (input, what the message must name)
+        let cases: [(String, &[&str]); 5] = [
+            (
+                "fz_N,kappa,alpha_rad,gamma_rad\n".into(),
+                &["c.csv:1", "vx_mps"],
+            ),
+            (format!("{HEADER}4000,x,0,0,10\n"), &["c.csv:2", "kappa"]),
+            (format!("{HEADER}4000,NaN,0,0,10\n"), &["kappa"]),
+            (format!("{HEADER}-5,0,0,0,10\n"), &["fz_N"]),
+            (format!("{HEADER}4000,0,0,10\n"), &["c.csv:2"]),
+        ];
+        for (input, names) in cases {
+            let e = evaluate(&tyre(), &input, "c.csv").unwrap_err();
+            assert!(names.iter().all(|n| e.contains(n)), "{input:?}: {e}");
+        }
     }
 
     #[test]
