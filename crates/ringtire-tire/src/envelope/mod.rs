@@ -134,8 +134,10 @@ pub struct Enveloper {
     /// Scratch for batch road sampling.
     xy: Vec<(f64, f64)>,
     z: Vec<f64>,
-    /// Per-row bound used by the pruned search.
+    /// Per-row bound used by the pruned search: the largest road sample per row over the
+    /// sample index range (inclusive) it was taken over.
     row_max: Vec<f64>,
+    row_max_range: Option<(i64, i64)>,
     /// Path state.
     travel: f64,
     ground: Option<(f64, f64)>,
@@ -185,6 +187,7 @@ impl Enveloper {
             xy: vec![(0.0, 0.0); batch],
             z: vec![0.0; batch],
             row_max: vec![0.0; nw],
+            row_max_range: None,
             travel: 0.0,
             ground: None,
             heading: (1.0, 0.0),
@@ -307,6 +310,7 @@ impl Enveloper {
                 self.samples.clear();
                 self.fine.clear();
                 self.nodes.clear();
+                self.row_max_range = None;
             }
         }
         self.ground = Some(ground);
@@ -347,6 +351,12 @@ impl Enveloper {
 
     /// Sample the road along every row at the sample indices `range`.
     fn sample_road<R: Road + ?Sized>(&mut self, road: &R, range: std::ops::Range<i64>) {
+        if let Some((lo, hi)) = self.row_max_range
+            && range.start <= hi
+            && range.end > lo
+        {
+            self.row_max_range = None;
+        }
         let nw = self.params.n_width;
         let (hx, hy) = self.heading;
         let (gx, gy) = self.ground.unwrap_or((0.0, 0.0));
@@ -381,11 +391,17 @@ impl Enveloper {
         let m = FINE_PER_SAMPLE as i64;
         let w = self.reach_steps as i64;
         let nw = self.params.n_width;
-        self.row_max.fill(f64::NEG_INFINITY);
-        for i in (n - w).div_euclid(m)..=(n + w).div_euclid(m) + 1 {
-            for (r, &z) in self.row_max.iter_mut().zip(self.samples.slot(i)) {
-                *r = r.max(z);
+        // Consecutive nodes share their road samples (the range moves by one sample every
+        // FINE_PER_SAMPLE nodes): the per-row bound is recomputed only when it changes.
+        let range = ((n - w).div_euclid(m), (n + w).div_euclid(m) + 1);
+        if self.row_max_range != Some(range) {
+            self.row_max.fill(f64::NEG_INFINITY);
+            for i in range.0..=range.1 {
+                for (r, &z) in self.row_max.iter_mut().zip(self.samples.slot(i)) {
+                    *r = r.max(z);
+                }
             }
+            self.row_max_range = Some(range);
         }
         let fine = &self.fine;
         let node = self.nodes.slot_mut(n);
