@@ -94,7 +94,7 @@ fn oblique_cleat_rig_converges_at_the_bench_step() {
     // Reference: 0.25 ms. Tolerance 1 % of every Δ channel's peak-to-peak value (the
     // seed's comparison is of these amplitudes, ΔFx ≈ 4·ΔFy). The plane held over a step
     // (one enveloper update per step) is first-order in the step: it fails the same check
-    // at 1 ms (ΔFx −3.8 %), which shows the test can fail.
+    // at 1 ms (≈ 4 %), which shows the test can fail.
     let reference = delta(2.5e-4, true);
     let (e, ch) = worst_change(&delta(STEP_S, true), &reference);
     println!(

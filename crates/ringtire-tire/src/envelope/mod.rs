@@ -293,16 +293,19 @@ impl Enveloper {
     /// Move the path coordinate with the wheel; rebuild on a jump.
     fn advance(&mut self, ground: (f64, f64), heading: (f64, f64)) {
         let reach = self.reach_steps as f64 * self.fine_step;
-        let turn = (self.heading.0 * heading.1 - self.heading.1 * heading.0)
-            .atan2(self.heading.0 * heading.0 + self.heading.1 * heading.1);
+        // |turn| ≤ HEADING_JUMP between the two unit headings, without an atan2.
+        let sin_turn = self.heading.0 * heading.1 - self.heading.1 * heading.0;
+        let cos_turn = self.heading.0 * heading.0 + self.heading.1 * heading.1;
+        let small_turn = cos_turn > 0.0 && sin_turn.abs() <= HEADING_JUMP.sin();
+        let (dx, dy) = (
+            ground.0 - self.ground.map_or(0.0, |g| g.0),
+            ground.1 - self.ground.map_or(0.0, |g| g.1),
+        );
         match self.ground {
-            Some(g)
-                if (ground.0 - g.0).hypot(ground.1 - g.1) <= reach
-                    && turn.abs() <= HEADING_JUMP =>
-            {
+            Some(_) if dx * dx + dy * dy <= reach * reach && small_turn => {
                 let mid = (self.heading.0 + heading.0, self.heading.1 + heading.1);
-                let m = mid.0.hypot(mid.1);
-                self.travel += ((ground.0 - g.0) * mid.0 + (ground.1 - g.1) * mid.1) / m;
+                let m = (mid.0 * mid.0 + mid.1 * mid.1).sqrt();
+                self.travel += (dx * mid.0 + dy * mid.1) / m;
             }
             _ => {
                 // start (or restart) with the grid aligned to the world along the heading

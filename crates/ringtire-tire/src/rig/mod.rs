@@ -304,15 +304,16 @@ impl<T: Tire> Rig<T> {
         let mut start = start;
         if contact.enveloper().is_some() {
             // dβy/dt consistent with the path of βy over the step: the derivative of the
-            // parabola through the three values (its Simpson integral over the step is
-            // exactly βy(end) − βy(start)), instead of the enveloper's slope of the
-            // piecewise-linear node grid, which RK4 would sample at three points.
-            let b0 = forward_slope(&start, &self.stage_pose(0.0));
-            let bm = forward_slope(&mid, &pose_mid);
-            let be = forward_slope(&end, &pose_end);
-            start.d_beta_y_dt = (-3.0 * b0 + 4.0 * bm - be) / h;
-            mid.d_beta_y_dt = (be - b0) / h;
-            end.d_beta_y_dt = (b0 - 4.0 * bm + 3.0 * be) / h;
+            // parabola through the three values of tan βy (its Simpson integral over the
+            // step is exactly the change of tan βy), divided by 1 + tan² βy, instead of
+            // the enveloper's slope of the piecewise-linear node grid, which RK4 would
+            // sample at three points.
+            let t0 = forward_slope(&start, &self.stage_pose(0.0));
+            let tm = forward_slope(&mid, &pose_mid);
+            let te = forward_slope(&end, &pose_end);
+            start.d_beta_y_dt = (-3.0 * t0 + 4.0 * tm - te) / h / (1.0 + t0 * t0);
+            mid.d_beta_y_dt = (te - t0) / h / (1.0 + tm * tm);
+            end.d_beta_y_dt = (t0 - 4.0 * tm + 3.0 * te) / h / (1.0 + te * te);
         }
         self.plane = PlanePath {
             t0,
@@ -552,12 +553,12 @@ impl<T: Tire> Rig<T> {
     }
 }
 
-/// Forward slope βy [rad] of `plane` along the heading of `pose` (positive rising).
+/// Forward slope tan βy of `plane` along the heading of `pose` (positive rising).
 fn forward_slope(plane: &EffectivePlane, pose: &WheelPose) -> f64 {
     let x = pose.r_EC * Vec3::x();
     let (hx, hy) = (x.x, x.y);
     let n = plane.n_R_E;
-    (-(n.x * hx + n.y * hy) / (n.z * hx.hypot(hy))).atan()
+    -(n.x * hx + n.y * hy) / (n.z * (hx * hx + hy * hy).sqrt())
 }
 
 impl<T: Tire> System for RigSystem<'_, T> {
