@@ -42,8 +42,11 @@ use std::cell::Cell;
 /// Gravitational acceleration [m/s²].
 pub const GRAVITY: f64 = 9.81;
 
-/// Steps between refreshes of a wheel's spin stiffness while it rolls freely.
-const SPIN_STIFFNESS_REFRESH: u32 = 8;
+/// Steps between refreshes of a wheel's spin stiffness while it rolls freely. On the
+/// `vehicle_mf_rtf` sine steer at 5 ms, 32 instead of every step changes Fx and the slip
+/// ratio by 0.4 % RMS and the lateral response by < 0.02 %, against 3.6 % and 0.2 % for
+/// halving the step (`docs/performance.md`, full vehicle).
+const SPIN_STIFFNESS_REFRESH: u32 = 32;
 
 /// Wheel names in the fixed order FL, FR, RL, RR.
 pub const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
@@ -478,9 +481,9 @@ impl<T: Tire> Vehicle<T> {
             .state
             .q_EB
             .inverse_transform_vector(&(heading * init.speed));
+        let inputs = self.tire_inputs(planes);
         for i in 0..4 {
-            let input = self.tire_input(i, &self.state, planes[i], [0.0; 2]);
-            self.tire_state[i] = self.tire.initial_state(&input);
+            self.tire_state[i] = self.tire.initial_state(&inputs[i]);
         }
         Ok(())
     }
@@ -496,11 +499,6 @@ impl<T: Tire> Vehicle<T> {
 
     /// Steer angle (about body z) and camber rotation (about body x) of every wheel,
     /// the rack travel and the steer rates, from the state and the steering wheel.
-    fn wheel_angles(&self, st: &ChassisState) -> ([f64; 4], [f64; 4], f64, [f64; 2]) {
-        let kins = std::array::from_fn(|i| self.kin(i, st.travel[i]));
-        self.wheel_angles_with(st, &kins)
-    }
-
     fn wheel_angles_with(
         &self,
         st: &ChassisState,
@@ -535,39 +533,32 @@ impl<T: Tire> Vehicle<T> {
         )
     }
 
-    fn tire_input(
-        &self,
-        i: usize,
-        st: &ChassisState,
-        plane: EffectivePlane,
-        steer_rate: [f64; 2],
-    ) -> TireInput {
-        let (steer, camber, _, _) = self.wheel_angles(st);
-        self.tire_input_with(
-            i,
-            st,
-            plane,
-            steer_rate,
-            steer[i],
-            camber[i],
-            &self.kin(i, st.travel[i]),
-        )
-    }
-
     #[allow(clippy::too_many_arguments)]
     fn tire_input_with(
         &self,
         i: usize,
         st: &ChassisState,
+        r_EB: &Rot3,
         plane: EffectivePlane,
         steer_rate: [f64; 2],
         steer: f64,
         camber: f64,
         kin: &crate::suspension::CornerKinematics,
     ) -> TireInput {
-        let r_EB = st.q_EB.to_rotation_matrix();
-        let r_BC = Rot3::from_axis_angle(&Vec3::z_axis(), steer)
-            * Rot3::from_axis_angle(&Vec3::x_axis(), camber);
+        // Carrier in the body: steer about z, then camber about x, Rz(δ)·Rx(γ).
+        let (sd, cd) = steer.sin_cos();
+        let (sg, cg) = camber.sin_cos();
+        let r_BC = Rot3::from_matrix_unchecked(nalgebra::Matrix3::new(
+            cd,
+            -sd * cg,
+            sd * sg,
+            sd,
+            cd * cg,
+            -cd * sg,
+            0.0,
+            sg,
+            cg,
+        ));
         let v_B = st.v_B + st.w_B.cross(&kin.r) + kin.dr_ds * st.travel_rate[i];
         let dsteer = if i < 2 { steer_rate[i] } else { 0.0 };
         let w_B = st.w_B + kin.drot_ds * st.travel_rate[i] + Vec3::z() * dsteer;
@@ -643,8 +634,9 @@ impl<T: Tire> Vehicle<T> {
         for i in 0..4 {
             let c = self.corners[i];
             let kin = kins[i];
-            let input =
-                self.tire_input_with(i, &st, planes[i], steer_rate, steer[i], camber[i], &kin);
+            let input = self.tire_input_with(
+                i, &st, &r_EB, planes[i], steer_rate, steer[i], camber[i], &kin,
+            );
             let out = match hub {
                 Hub::Evaluate => self.tire.evaluate(&self.tire_state[i], &input).1,
                 Hub::Deferred => TireOutput::default(),
@@ -841,7 +833,12 @@ impl<T: Tire> Vehicle<T> {
                 compliance_gain[i / 2] * (Vec3::new(c.fx, c.fy, c.mz) - st.compliance_force[i]);
         }
         self.time += h;
-        let speed = self.measurements().speed;
+        // Forward speed in the heading frame (as `measurements().speed`): the body x axis
+        // projected on the ground gives the heading.
+        let st = &self.state;
+        let x_E = st.q_EB * Vec3::x();
+        let v_E = st.q_EB * st.v_B;
+        let speed = (x_E.x * v_E.x + x_E.y * v_E.y) / x_E.xy().norm();
         let braking = controls.brake_pressure.iter().any(|&b| b > 1e4);
         self.gearbox.update(
             &self.params.driveline,
@@ -960,8 +957,11 @@ impl<T: Tire> Vehicle<T> {
         let st = &self.state;
         let kins = std::array::from_fn(|i| self.kin(i, st.travel[i]));
         let (steer, camber, _, _) = self.wheel_angles_with(st, &kins);
+        let r_EB = st.q_EB.to_rotation_matrix();
         std::array::from_fn(|i| {
-            self.tire_input_with(i, st, planes[i], [0.0; 2], steer[i], camber[i], &kins[i])
+            self.tire_input_with(
+                i, st, &r_EB, planes[i], [0.0; 2], steer[i], camber[i], &kins[i],
+            )
         })
     }
 
