@@ -375,7 +375,8 @@ impl Tire for RigidRing {
         let h_b = (p_b - plane.p_ER_E).dot(&n);
         let h_c = (input.p_EC_E - plane.p_ER_E).dot(&n);
         let cos_g = geo.cos_gamma.max(MIN_COS_INCLINATION);
-        let rl_b = h_b / cos_g;
+        let inv_cos = 1.0 / cos_g;
+        let rl_b = h_b * inv_cos;
         let omega_b = s.belt_rate.dot(&e_yb);
         let r_free = self.vertical.free_radius(omega_b);
         let rho = r_free - rl_b;
@@ -440,8 +441,9 @@ impl Tire for RigidRing {
         // Massless contact body: residual spring and damper carry the slip force
         // (seed Eq. 5–6 with m_c → 0), with the DAMP_VLOW damping on the patch slip.
         let blend = low_speed_blend(vcx, self.vxlow);
-        let cv_x = p.damp_vlow * blend * mfo.kxk.abs() / sigma_c;
-        let cv_y = p.damp_vlow * blend * mfo.kya.abs() / sigma_c;
+        let inv_sigma_c = 1.0 / sigma_c;
+        let cv_x = p.damp_vlow * blend * mfo.kxk.abs() * inv_sigma_c;
+        let cv_y = p.damp_vlow * blend * mfo.kya.abs() * inv_sigma_c;
         let u = s.contact;
         let slip_x0 = v_bsx + psi_patch * vcy; // patch slip without the deflection rate
         let slip_y0 = vcy - psi_patch * vcx;
@@ -467,7 +469,7 @@ impl Tire for RigidRing {
         // Msz/c_rψ over σc when rolling. DEVIATION (seed: yaw inertia I_c).
         let heading_rate = w_tilt.dot(&n);
         let dpsi_rc = if in_contact {
-            -heading_rate + vcx.abs() / sigma_c * (msz / p.c_rpsi - u.z)
+            -heading_rate + vcx.abs() * inv_sigma_c * (msz / p.c_rpsi - u.z)
         } else {
             -p.c_rpsi / p.k_rpsi * u.z
         };
@@ -481,14 +483,14 @@ impl Tire for RigidRing {
             // adds ψ_st·Vcy to its longitudinal slip; it is inside the measured MF as
             // well, so it is taken off here as seed Eq. (9) does for α'.
             (
-                (-(v_csx - psi_st * vcy) - speed * s.kappa) / sigma_c,
-                (v_csy + vcx * psi_st - speed * s.alpha) / sigma_c,
+                (-(v_csx - psi_st * vcy) - speed * s.kappa) * inv_sigma_c,
+                (v_csy + vcx * psi_st - speed * s.alpha) * inv_sigma_c,
                 speed * (s.alpha - s.alpha_trail) / sigma_t,
                 speed * (geo.gamma - s.gamma) / sigma_g,
             )
         } else {
             // Off the ground the lags decay as if rolling at VXLOW at least.
-            let rate = speed.max(self.vxlow) / sigma_c;
+            let rate = speed.max(self.vxlow) * inv_sigma_c;
             (
                 -rate * s.kappa,
                 -rate * s.alpha,
@@ -519,13 +521,13 @@ impl Tire for RigidRing {
 
         // Hub wrench: the sidewall reaction (acting at the belt centre) and bottoming.
         let f_bottom = if touching {
-            self.vertical.bottoming_force(h_c / cos_g)
+            self.vertical.bottoming_force(h_c * inv_cos)
         } else {
             0.0
         };
         let f_hub = -f_sw_E + n * f_bottom;
         let m_hub =
-            -m_sw_E + d_E.cross(&(-f_sw_E)) + (geo.r_dir * (h_c / cos_g)).cross(&(n * f_bottom));
+            -m_sw_E + d_E.cross(&(-f_sw_E)) + (geo.r_dir * (h_c * inv_cos)).cross(&(n * f_bottom));
 
         let rate = RingState {
             belt_offset: d_rate,
@@ -555,7 +557,7 @@ impl Tire for RigidRing {
                 a,
                 b,
                 re,
-                rl: h_c / cos_g,
+                rl: h_c * inv_cos,
             },
             belt_deflection: [
                 s.belt_offset.x,
