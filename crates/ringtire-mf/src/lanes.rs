@@ -233,12 +233,6 @@ pub(crate) fn harmonic<const N: usize>(x: [f64; N], q: [u64; N]) -> [f64; N] {
     y
 }
 
-/// sin of every lane.
-#[inline(always)]
-pub(crate) fn sin<const N: usize>(x: [f64; N]) -> [f64; N] {
-    harmonic(x, [0; N])
-}
-
 /// tan of every lane.
 #[inline(always)]
 pub(crate) fn tan<const N: usize>(x: [f64; N]) -> [f64; N] {
@@ -336,7 +330,7 @@ mod tests {
 
     #[test]
     fn sin_cos_tan_match_std() {
-        check("sin", sin, f64::sin);
+        check("sin", |x| harmonic(x, [0; 4]), f64::sin);
         check("cos", |x| harmonic(x, [1; 4]), f64::cos);
         // tan: relative 2 ulp away from its poles.
         let xs: Vec<f64> = grid().into_iter().filter(|x| x.abs() <= 20.0).collect();
@@ -348,7 +342,7 @@ mod tests {
             );
         }
         let wide = [f64::NAN, f64::INFINITY, 1e6, -3e7];
-        let (s, c, t) = (sin(wide), harmonic(wide, [1; 4]), tan(wide));
+        let (s, c, t) = (harmonic(wide, [0; 4]), harmonic(wide, [1; 4]), tan(wide));
         assert!(s[0].is_nan() && s[1].is_nan() && c[1].is_nan() && t[0].is_nan());
         assert_eq!(
             (s[2], c[3], t[2]),
@@ -374,7 +368,10 @@ mod tests {
                     (y[0] - y[1]) / (2.0 * h)
                 };
                 assert!((d(atan) - 1.0 / (1.0 + x * x)).abs() < 1e-9, "atan' at {x}");
-                assert!((d(sin) - x.cos()).abs() < 1e-9, "sin' at {x}");
+                assert!(
+                    (d(|v| harmonic(v, [0; 2])) - x.cos()).abs() < 1e-9,
+                    "sin' at {x}"
+                );
                 let dcos = d(|v| harmonic(v, [1; 2]));
                 assert!((dcos + x.sin()).abs() < 1e-9, "cos' at {x}");
             }

@@ -3,7 +3,6 @@
 //! (the book's 4.E69 lacks QSX12–QSX14).
 #![allow(non_snake_case)]
 
-use crate::lanes;
 use crate::params::Coefficients;
 
 /// The load as Mx uses it [N], and the arguments of its two load-only arc tangents.
@@ -47,7 +46,7 @@ impl Overturning {
         let R0 = c.dimension.unloaded_radius;
         let fz = self.fz;
         let fyn = fy / c.vertical.fnomin;
-        let lateral = lanes::sin([q.qsx7 * gamma + q.qsx8 * lanes::atan([q.qsx9 * fyn])[0]])[0];
+        let lateral = (q.qsx7 * gamma + q.qsx8 * (q.qsx9 * fyn).atan()).sin();
         R0 * fz
             * s.lmx
             * (q.qsx1 * s.lvmx - q.qsx2 * gamma * (1.0 + q.ppmx1 * dpi)
