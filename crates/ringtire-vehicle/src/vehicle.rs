@@ -340,21 +340,22 @@ impl<T: Tire> Vehicle<T> {
             wheel_load[i] = sprung_load + c.mass * GRAVITY;
         }
         let n_tire = <T::State as OdeState>::LEN;
+        let state = ChassisState {
+            p_E: Vec3::new(init.position[0], init.position[1], 0.0),
+            q_EB: UnitQuaternion::from_euler_angles(0.0, 0.0, init.yaw),
+            v_B: Vec3::new(init.speed, 0.0, 0.0),
+            w_B: Vec3::zeros(),
+            travel: [0.0; 4],
+            travel_rate: [0.0; 4],
+            spin: [0.0; 4],
+            brake_pressure: [0.0; 4],
+            compliance_force: [Vec3::zeros(); 4],
+        };
         let mut v = Self {
             params,
             tire,
             corners,
-            state: ChassisState {
-                p_E: Vec3::new(init.position[0], init.position[1], 0.0),
-                q_EB: UnitQuaternion::from_euler_angles(0.0, 0.0, init.yaw),
-                v_B: Vec3::new(init.speed, 0.0, 0.0),
-                w_B: Vec3::zeros(),
-                travel: [0.0; 4],
-                travel_rate: [0.0; 4],
-                spin: [0.0; 4],
-                brake_pressure: [0.0; 4],
-                compliance_force: [Vec3::zeros(); 4],
-            },
+            state,
             tire_state: [T::State::default(); 4],
             held: [HeldWheel {
                 input: TireInput {
@@ -382,17 +383,7 @@ impl<T: Tire> Vehicle<T> {
             steering_rate: 0.0,
             controls: Controls::default(),
             sample: Evaluation::default(),
-            sample_state: ChassisState {
-                p_E: Vec3::zeros(),
-                q_EB: UnitQuaternion::identity(),
-                v_B: Vec3::zeros(),
-                w_B: Vec3::zeros(),
-                travel: [0.0; 4],
-                travel_rate: [0.0; 4],
-                spin: [0.0; 4],
-                brake_pressure: [0.0; 4],
-                compliance_force: [Vec3::zeros(); 4],
-            },
+            sample_state: state,
             sample_time: 0.0,
             yaw_turns: 0.0,
             last_yaw: init.yaw,

@@ -15,6 +15,21 @@ struct Stop {
     max_friction_used: f64,
 }
 
+impl Stop {
+    /// The distance from lock to rest matches v_lock²/(2 μ g) within 3 % (issue 5).
+    fn check_distance(&self, name: &str, mu: f64) {
+        let theory = self.lock_speed * self.lock_speed / (2.0 * mu * GRAVITY);
+        println!(
+            "{name}: {:.3} m vs {:.3} m, max decel {:.3} g, max friction used {:.4}",
+            self.lock_to_rest,
+            theory,
+            self.max_decel_total / GRAVITY,
+            self.max_friction_used
+        );
+        assert!((self.lock_to_rest / theory - 1.0).abs() < 0.03);
+    }
+}
+
 /// Brake from `speed` with a 150 bar step (wheels lock) and return the distance from the
 /// instant all four wheels are locked to rest.
 fn brake_to_rest<T: Tire>(mut v: Vehicle<T>) -> Stop {
@@ -70,15 +85,7 @@ fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_simple_tire() 
     let tire = SimpleTire::default();
     let mu = tire.mu;
     let s = brake_to_rest(vehicle_at(tire, 100.0 / 3.6));
-    let theory = s.lock_speed * s.lock_speed / (2.0 * mu * GRAVITY);
-    println!(
-        "simple tire: {:.3} m vs {:.3} m, max decel {:.3} g, max friction used {:.4}",
-        s.lock_to_rest,
-        theory,
-        s.max_decel_total / GRAVITY,
-        s.max_friction_used
-    );
-    assert!((s.lock_to_rest / theory - 1.0).abs() < 0.03);
+    s.check_distance("simple tire", mu);
     // The tire's friction is exactly mu: the braking force never exceeds mu times the
     // instantaneous load (the load itself overshoots the weight while the body dives).
     assert!(
@@ -113,15 +120,8 @@ fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_mf_tire() {
         best
     };
     let s = brake_to_rest(v);
-    let theory = s.lock_speed * s.lock_speed / (2.0 * mu * GRAVITY);
-    println!(
-        "MF tire: mu_lock {mu:.4}, peak {peak:.3}; {:.3} m vs {:.3} m; max decel {:.3} g, max friction used {:.4}",
-        s.lock_to_rest,
-        theory,
-        s.max_decel_total / GRAVITY,
-        s.max_friction_used
-    );
-    assert!((s.lock_to_rest / theory - 1.0).abs() < 0.03);
+    println!("MF tire: mu_lock {mu:.4}, peak {peak:.3}");
+    s.check_distance("MF tire", mu);
     assert!(
         s.max_friction_used <= peak,
         "friction used {} above the peak {peak}",
