@@ -302,7 +302,7 @@ impl<T: Tire> Rig<T> {
         let mut mid = contact.plane(road, &pose_mid, a, b);
         let mut end = contact.plane(road, &pose_end, a, b);
         let mut start = start;
-        if contact.enveloper().is_some() {
+        if contact.enveloper().is_some() && h > 0.0 {
             // dβy/dt consistent with the path of βy over the step: the derivative of the
             // parabola through the three values of tan βy (its Simpson integral over the
             // step is exactly the change of tan βy), divided by 1 + tan² βy, instead of
