@@ -269,3 +269,115 @@ pub fn held_rim_modes(tire: &RigidRing, omega_rim: f64) -> Result<Vec<Mode>, Tir
     });
     modes_of(&jac, |c| ring_motion(c, tire.params(), 0.0, None))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::RingParams;
+    use crate::ring::RingOverrides;
+    use ringtire_mf::MagicFormula;
+
+    const TIR: &str = "../../data/tir/TNO_car205_60R15.tir";
+    /// Contact relaxation length fixed so that the patch-yaw relaxation time σc/V is known.
+    const SIGMA_C: f64 = 0.066;
+
+    /// Which yaw dampers stay on.
+    #[derive(Clone, Copy)]
+    struct Dampers {
+        sidewall: bool,
+        residual: bool,
+    }
+
+    /// The rolling yaw mode at 4000 N with the chosen yaw dampers; the camber damper is
+    /// off whenever the sidewall yaw damper is (one DAMP_YAW feeds both).
+    fn yaw_mode(on: Dampers, speed_kmh: f64) -> (Mode, RingParams) {
+        let off = |keep: bool| if keep { None } else { Some(0.0) };
+        let ov = RingOverrides {
+            contact_relaxation_length_m: Some(SIGMA_C),
+            k_bpsi_nmsprad: off(on.sidewall),
+            k_bgamma_nmsprad: off(on.sidewall),
+            // k_rψ must stay positive (it divides the off-ground decay): 1e-9 is nil.
+            k_rpsi_nmsprad: if on.residual { None } else { Some(1e-9) },
+            ..RingOverrides::default()
+        };
+        let tire = RigidRing::new(MagicFormula::from_file(TIR.as_ref()).unwrap(), &ov).unwrap();
+        let p = *tire.params();
+        let modes = rolling_modes(tire, 4000.0, speed_kmh).unwrap();
+        let yaw = modes
+            .into_iter()
+            .find(|m| m.name == "yaw")
+            .expect("a yaw mode");
+        (yaw, p)
+    }
+
+    /// ζ ≈ 0.15 of the rolling yaw mode (docs/validation/enveloping.md §3) is the sum of
+    /// three dampers, each checked against its one-degree-of-freedom value on the loaded
+    /// yaw stiffness K = c_bψ + c_rψ (the patch adheres in yaw at walking pace):
+    /// the sidewall DAMP_YAW damper k_bψ, the residual DAMP_RESIDUAL·c_rψ damper, and the
+    /// relaxation of the patch yaw over σc when rolling (c_rψ in series with a dashpot of
+    /// time constant τ = σc/V, a Maxwell element).
+    #[test]
+    fn rolling_yaw_damping_is_sidewall_residual_and_patch_relaxation() {
+        let none = Dampers {
+            sidewall: false,
+            residual: false,
+        };
+        let (bare_slow, p) = yaw_mode(none, 2.0);
+        let k_yaw = p.c_bpsi + p.c_rpsi;
+        let one_dof = |k: f64| k / (2.0 * (k_yaw * p.belt_ixx).sqrt());
+        assert!(bare_slow.damping_ratio < 0.005, "{bare_slow:?}");
+
+        let (sidewall, with_sidewall) = yaw_mode(
+            Dampers {
+                sidewall: true,
+                residual: false,
+            },
+            2.0,
+        );
+        let (residual, with_residual) = yaw_mode(
+            Dampers {
+                sidewall: false,
+                residual: true,
+            },
+            2.0,
+        );
+        let d_sidewall = sidewall.damping_ratio - bare_slow.damping_ratio;
+        let d_residual = residual.damping_ratio - bare_slow.damping_ratio;
+        println!("2 km/h: bare {bare_slow:?}, +k_bψ {d_sidewall:.4}, +k_rψ {d_residual:.4}");
+        assert!((d_sidewall / one_dof(with_sidewall.k_bpsi) - 1.0).abs() < 0.05);
+        assert!((d_residual / one_dof(with_residual.k_rpsi) - 1.0).abs() < 0.05);
+
+        // Rolling at the seed's 39 km/h with no yaw damper: the patch yaw relaxation alone.
+        let v = 39.0 / 3.6;
+        let (bare, _) = yaw_mode(none, 39.0);
+        let x = std::f64::consts::TAU * bare.frequency_hz * SIGMA_C / v; // ωτ
+        let k_eff = p.c_bpsi + p.c_rpsi * x * x / (1.0 + x * x);
+        let maxwell = p.c_rpsi * x / (1.0 + x * x) / (2.0 * k_eff);
+        println!("39 km/h: bare {bare:?}, Maxwell estimate {maxwell:.4}");
+        assert!((bare.damping_ratio / maxwell - 1.0).abs() < 0.05);
+
+        // All on: the three contributions add up to the whole (no other yaw damping).
+        let all = Dampers {
+            sidewall: true,
+            residual: true,
+        };
+        let (full, _) = yaw_mode(all, 39.0);
+        let (sidewall, _) = yaw_mode(
+            Dampers {
+                sidewall: true,
+                residual: false,
+            },
+            39.0,
+        );
+        let (residual, _) = yaw_mode(
+            Dampers {
+                sidewall: false,
+                residual: true,
+            },
+            39.0,
+        );
+        let sum = sidewall.damping_ratio + residual.damping_ratio - bare.damping_ratio;
+        println!("39 km/h: full {full:?}, sum of parts {sum:.4}");
+        assert!((full.damping_ratio - sum).abs() < 0.005);
+    }
+}
