@@ -9,30 +9,23 @@
 
 use crate::params::SteeringParams;
 
-/// Road-wheel steer angles [rad] (left, right; + = left) and the rack travel [m], from
-/// the steering-wheel angle `sw` [rad] and the summed front kingpin moment `m_kingpin`
-/// (+ steers left) [N m].
-pub fn road_wheel_angles(p: &SteeringParams, sw: f64, m_kingpin: f64) -> ([f64; 2], f64) {
-    let ratio = overall_ratio(p);
+/// Road-wheel steer angles [rad] (left, right; + = left), their rates per steering-wheel
+/// rate [-] and the rack travel [m], from the steering-wheel angle `sw` [rad] and the summed
+/// front kingpin moment `m_kingpin` (+ steers left) [N m]; `ratio` is [`overall_ratio`].
+pub fn road_wheel_angles(
+    p: &SteeringParams,
+    ratio: f64,
+    sw: f64,
+    m_kingpin: f64,
+) -> ([f64; 2], [f64; 2], f64) {
     let pinion = sw + m_kingpin / (ratio * p.column_stiffness);
     let rack = (p.rack_gain * pinion).clamp(-p.rack_travel, p.rack_travel);
-    let angles = if rack >= 0.0 {
-        [p.inner.value(rack), p.outer.value(rack)]
-    } else {
-        [-p.outer.value(-rack), -p.inner.value(-rack)]
-    };
-    (angles, rack)
-}
-
-/// Rate of the left and right road-wheel angles per steering-wheel rate [-] at `rack` [m].
-pub fn wheel_rate_gain(p: &SteeringParams, rack: f64) -> [f64; 2] {
-    let x = rack.abs();
-    let (i, o) = (p.inner.eval(x).1, p.outer.eval(x).1);
+    let (inner, outer) = (p.inner.eval(rack.abs()), p.outer.eval(rack.abs()));
     let g = p.rack_gain;
     if rack >= 0.0 {
-        [g * i, g * o]
+        ([inner.0, outer.0], [g * inner.1, g * outer.1], rack)
     } else {
-        [g * o, g * i]
+        ([-outer.0, -inner.0], [g * outer.1, g * inner.1], rack)
     }
 }
 

@@ -29,7 +29,7 @@ use crate::brakes::{brake_torque, lag_gain};
 use crate::driveline::{Gearbox, drive_torque};
 use crate::error::VehicleError;
 use crate::params::VehicleParams;
-use crate::steering::{road_wheel_angles, wheel_rate_gain};
+use crate::steering::{overall_ratio, road_wheel_angles};
 use crate::suspension::{anti_roll_bar, elastic_force, kinematics, spring_preload};
 use nalgebra::{SMatrix, SVector, UnitQuaternion};
 use ringtire_control::Measurements;
@@ -158,6 +158,8 @@ pub struct Vehicle<T: Tire> {
     time: f64,
     steering_wheel: f64,
     steering_rate: f64,
+    /// Overall steering ratio on centre of `params` [-].
+    steering_ratio: f64,
     controls: Controls,
     sample: Evaluation,
     sample_state: ChassisState,
@@ -351,6 +353,7 @@ impl<T: Tire> Vehicle<T> {
             brake_pressure: [0.0; 4],
             compliance_force: [Vec3::zeros(); 4],
         };
+        let steering_ratio = overall_ratio(&params.steering);
         let mut v = Self {
             params,
             tire,
@@ -381,6 +384,7 @@ impl<T: Tire> Vehicle<T> {
             time: 0.0,
             steering_wheel: 0.0,
             steering_rate: 0.0,
+            steering_ratio,
             controls: Controls::default(),
             sample: Evaluation::default(),
             sample_state: state,
@@ -500,8 +504,12 @@ impl<T: Tire> Vehicle<T> {
         let m_kingpin: f64 = (0..2)
             .map(|i| st.compliance_force[i].z - trail * st.compliance_force[i].y)
             .sum();
-        let (front, rack) = road_wheel_angles(&p.steering, self.steering_wheel, m_kingpin);
-        let gain = wheel_rate_gain(&p.steering, rack);
+        let (front, gain, rack) = road_wheel_angles(
+            &p.steering,
+            self.steering_ratio,
+            self.steering_wheel,
+            m_kingpin,
+        );
         let mut steer = [0.0; 4];
         let mut camber = [0.0; 4];
         for i in 0..4 {
