@@ -76,19 +76,19 @@ pub fn quadratic_slope_at_zero(x: &[f64], y: &[f64], lo: f64, hi: f64) -> f64 {
     a.lu().solve(&b).unwrap()[1]
 }
 
-#[test]
-fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() {
-    let tire = SimpleTire::default();
-    let mu = tire.mu;
-    let v = vehicle_at(tire, 20.0 / 3.6);
+/// Run the circle with `v` and check its understeer and roll gradients against linear
+/// theory within 10 % (issue 5), the path term L/R and the radius held; returns the peak
+/// lateral acceleration [g].
+fn check_circle<T: Tire>(name: &str, v: Vehicle<T>) -> f64 {
     let lin = steady_state_gradients(&v, &flat());
     let run = run_circle(v, 140.0);
     // Remove the path term L/R: δ − L/R is what the gradient acts on.
     let k_sim = quadratic_slope_at_zero(&run.ay, &run.steer, 0.02 * GRAVITY, 0.3 * GRAVITY);
     let roll_sim = quadratic_slope_at_zero(&run.ay, &run.roll, 0.02 * GRAVITY, 0.3 * GRAVITY);
     let per_g = GRAVITY.to_degrees();
+    let ay_max = run.ay.iter().cloned().fold(0.0, f64::max) / GRAVITY;
     println!(
-        "understeer sim {:.3} linear {:.3} (tire only {:.3}) deg/g; roll sim {:.3} linear {:.3} deg/g; path term {:.3} m; radius error {:.3} m",
+        "{name}: understeer sim {:.3} linear {:.3} (tire only {:.3}) deg/g; roll sim {:.3} linear {:.3} deg/g; path term {:.3} m; radius error {:.3} m; ay max {ay_max:.3} g",
         k_sim * per_g,
         lin.understeer * per_g,
         lin.tire_only * per_g,
@@ -110,7 +110,14 @@ fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() 
         run.radius_error < 0.5,
         "radius held within 0.5 m up to 0.6 g"
     );
-    let ay_max = run.ay.iter().cloned().fold(0.0, f64::max) / GRAVITY;
+    ay_max
+}
+
+#[test]
+fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() {
+    let tire = SimpleTire::default();
+    let mu = tire.mu;
+    let ay_max = check_circle("simple", vehicle_at(tire, 20.0 / 3.6));
     println!("max ay {ay_max:.3} g, mu {mu}");
     assert!(
         ay_max > 0.85 * mu && ay_max < 1.01 * mu,
@@ -149,34 +156,9 @@ fn lateral_mu<T: Tire>(v: &Vehicle<T>) -> f64 {
 #[test]
 fn mf_vehicle_understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() {
     let v = vehicle_at(mf_tire(), 20.0 / 3.6);
-    let lin = steady_state_gradients(&v, &flat());
     let mu = lateral_mu(&v);
-    let run = run_circle(v, 140.0);
-    let k_sim = quadratic_slope_at_zero(&run.ay, &run.steer, 0.02 * GRAVITY, 0.3 * GRAVITY);
-    let roll_sim = quadratic_slope_at_zero(&run.ay, &run.roll, 0.02 * GRAVITY, 0.3 * GRAVITY);
-    let per_g = GRAVITY.to_degrees();
-    let ay_max = run.ay.iter().cloned().fold(0.0, f64::max) / GRAVITY;
-    println!(
-        "MF: understeer sim {:.3} linear {:.3} (tire only {:.3}) deg/g; roll sim {:.3} linear {:.3} deg/g; path term {:.3} m; radius error {:.3} m; ay max {:.3} g, mu_y {:.3}",
-        k_sim * per_g,
-        lin.understeer * per_g,
-        lin.tire_only * per_g,
-        roll_sim * per_g,
-        lin.roll * per_g,
-        lin.path_term,
-        run.radius_error,
-        ay_max,
-        mu
-    );
-    assert!(
-        (k_sim / lin.understeer - 1.0).abs() < 0.10,
-        "understeer gradient"
-    );
-    assert!((roll_sim / lin.roll - 1.0).abs() < 0.10, "roll gradient");
-    assert!(
-        run.radius_error < 0.5,
-        "radius held within 0.5 m up to 0.6 g"
-    );
+    let ay_max = check_circle("MF", v);
+    println!("MF: mu_y {mu:.3}");
     assert!(
         ay_max > 0.85 * mu && ay_max < 1.01 * mu,
         "lateral limit {ay_max} g vs mu {mu}"
