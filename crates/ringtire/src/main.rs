@@ -11,6 +11,16 @@ mod commands;
 /// An error reported to the user in one line.
 pub type CliResult = Result<(), Box<dyn std::error::Error>>;
 
+/// Writes one line to standard output. A closed pipe (`ringtire modes | head`) ends the
+/// output quietly instead of panicking as `println!` does.
+pub fn say(line: impl std::fmt::Display) -> CliResult {
+    use std::io::Write;
+    match writeln!(std::io::stdout().lock(), "{line}") {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(()),
+    }
+}
+
 #[derive(Parser)]
 #[command(
     name = "ringtire",

@@ -3,7 +3,7 @@
 //! Each figure is measured by a function of the library that owns the model; a figure
 //! whose model does not exist yet is left out.
 
-use crate::CliResult;
+use crate::{CliResult, say};
 
 /// One measured figure: its key in the JSON contract and its value.
 type Figure = (&'static str, f64);
@@ -33,10 +33,10 @@ pub fn run(json: bool) -> CliResult {
             .iter()
             .map(|(k, v)| (k.to_string(), serde_json::json!(v)))
             .collect();
-        println!("{}", serde_json::Value::Object(map));
+        say(serde_json::Value::Object(map))?;
     } else {
         for (k, v) in &figures {
-            println!("{k:<24} {v:>14.1}");
+            say(format_args!("{k:<24} {v:>14.1}"))?;
         }
     }
     Ok(())

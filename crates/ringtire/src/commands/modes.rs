@@ -5,23 +5,23 @@ use std::path::Path;
 use ringtire_tire::RigidRing;
 use ringtire_tire::modes::rolling_modes;
 
-use crate::CliResult;
+use crate::{CliResult, say};
 
 pub fn run(tir: &Path, fz_n: f64, speed_kmh: f64, ring: Option<&Path>, json: bool) -> CliResult {
     let tire = RigidRing::from_files(tir, ring)?;
     let modes = rolling_modes(tire, fz_n, speed_kmh)?;
     if json {
-        println!("{}", serde_json::to_string_pretty(&modes)?);
+        say(serde_json::to_string_pretty(&modes)?)?;
     } else {
-        println!(
+        say(format_args!(
             "{:<22} {:>14} {:>14}",
             "mode", "frequency_hz", "damping_ratio"
-        );
+        ))?;
         for m in &modes {
-            println!(
+            say(format_args!(
                 "{:<22} {:>14.2} {:>14.4}",
                 m.name, m.frequency_hz, m.damping_ratio
-            );
+            ))?;
         }
     }
     Ok(())

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use ringtire_sim::output::index::{Entry, write_index};
 
-use crate::CliResult;
+use crate::{CliResult, say};
 
 /// Folder of the study's scenario files, relative to the working directory.
 const SCENARIOS: &str = "scenarios";
@@ -23,10 +23,10 @@ pub fn run(out: &Path) -> CliResult {
             .unwrap_or_default();
         let result = ringtire_sim::run_scenario(file, &out.join(&name)).map_err(|e| e.to_string());
         match &result {
-            Ok(s) => println!(
+            Ok(s) => say(format_args!(
                 "{name}: ok, {:.3} s simulated, {:.1}× real time",
                 s.simulated_s, s.real_time_factor
-            ),
+            ))?,
             Err(e) => eprintln!("{name}: FAILED: {e}"),
         }
         entries.push(Entry { name, result });
@@ -41,7 +41,7 @@ pub fn run(out: &Path) -> CliResult {
         .filter(|e| e.result.is_err())
         .map(|e| e.name.as_str())
         .collect();
-    println!("index: {}", out.join("index.html").display());
+    say(format_args!("index: {}", out.join("index.html").display()))?;
     if failed.is_empty() {
         Ok(())
     } else {

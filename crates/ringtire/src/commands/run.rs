@@ -2,11 +2,11 @@
 
 use std::path::Path;
 
-use crate::CliResult;
+use crate::{CliResult, say};
 
 pub fn run(scenario: &Path, out: &Path) -> CliResult {
     let summary = ringtire_sim::run_scenario(scenario, out)?;
-    println!(
+    say(format_args!(
         "{}: {:.3} s simulated in {:.3} s ({:.1}× real time), {} warning(s); results in {}",
         summary.scenario,
         summary.simulated_s,
@@ -14,6 +14,5 @@ pub fn run(scenario: &Path, out: &Path) -> CliResult {
         summary.real_time_factor,
         summary.warnings.len(),
         out.display()
-    );
-    Ok(())
+    ))
 }
