@@ -5,7 +5,10 @@ use std::process::{Command, Stdio};
 
 #[test]
 fn a_closed_stdout_is_not_a_failure() {
-    let tir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/tir/TNO_car205_60R15.tir");
+    let tir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/tir/TNO_car205_60R15.tir"
+    );
     let mut child = Command::new(env!("CARGO_BIN_EXE_ringtire"))
         .args(["modes", "--tir", tir, "--fz-n", "4000", "--speed-kmh", "39"])
         .stdout(Stdio::piped())
