@@ -315,7 +315,8 @@ impl MagicFormula {
         let version = self.params.version;
         let o = self.options;
         let k = Common::new(c, s, o.alpha_star, o.limits);
-        let kt = alpha_trail.map(|a| k.at_alpha(a));
+        // A second trail at α itself is the first one.
+        let kt = alpha_trail.filter(|&a| a != s.alpha).map(|a| k.at_alpha(a));
         let z = if o.turn_slip {
             turn_slip::zeta(c, s, &k, omega)
         } else {

@@ -379,7 +379,10 @@ fn second_trail_equals_an_evaluation_at_that_slip_angle() {
             let t = t
                 .clone()
                 .with_options(MfOptions::from_use_mode(mode).unwrap());
-            for (i, alpha_t) in [-0.4, -0.05, 0.0, 0.02, 0.3, 1.5].into_iter().enumerate() {
+            for (i, alpha_t) in [-0.4, -0.05, 0.0, 0.02, 0.04, 0.3, 1.5]
+                .into_iter()
+                .enumerate()
+            {
                 let mut input = at(1500.0 + 1000.0 * i as f64, 0.07, 0.04, 0.03);
                 input.phit = if mode % 10 == 2 { 0.1 } else { 0.0 };
                 let (f, trail) = t.forces_with_trail(&input, alpha_t);

@@ -116,12 +116,14 @@ pub(crate) fn lagged_forces(
     };
     // seed Eq. (10): the trail and residual moment use the trail slip α_t'.
     let trail_alpha = alpha_trail.clamp(lim.alpha.0, lim.alpha.1);
-    let (f, Trail { t, mzr }) = if (trail_alpha - input.alpha).abs() > 1e-9 {
-        mf.forces_with_trail(&input, trail_alpha)
+    // Within 1e-9 rad of α' (steady rolling) the trail is taken at α' itself, which the MF
+    // answers without a second trail.
+    let trail_alpha = if (trail_alpha - input.alpha).abs() > 1e-9 {
+        trail_alpha
     } else {
-        let f = mf.forces(&input);
-        (f, Trail { t: f.t, mzr: f.mzr })
+        input.alpha
     };
+    let (f, Trail { t, mzr }) = mf.forces_with_trail(&input, trail_alpha);
     // Mz = −t·Fy + Mzr + s·Fx [P2012 (4.E71)]: the MF's value with t and Mzr swapped for
     // their trail-slip values and the trail term scaled by the direction of travel.
     // DEVIATION: direction scaling and rolling-resistance fade (see above).
