@@ -193,6 +193,12 @@ mod tests {
         MagicFormula::from_file(Path::new(path)).unwrap()
     }
 
+    /// The values of the first data row of an output CSV.
+    fn first_row(out: &str) -> Vec<f64> {
+        let line = out.lines().nth(1).unwrap();
+        line.split(',').map(|v| v.parse().unwrap()).collect()
+    }
+
     #[test]
     fn columns_follow_the_contract() {
         let (out, _) = evaluate(
@@ -207,13 +213,7 @@ mod tests {
             "fz_N,kappa,alpha_rad,gamma_rad,vx_mps,fx_N,fy_N,mx_Nm,my_Nm,mz_Nm,rl_m,re_m,a_m,b_m,\
              sigma_x_m,sigma_y_m,kxk_N,kya_Npr,t_m,mzr_Nm"
         );
-        let row: Vec<f64> = out
-            .lines()
-            .nth(1)
-            .unwrap()
-            .split(',')
-            .map(|v| v.parse().unwrap())
-            .collect();
+        let row = first_row(&out);
         let f = tyre().forces(&MfInput::new(4000.0, 16.7).with_slip(0.05, 0.02));
         assert_eq!(row[5], f.fx);
         assert_eq!(row[6], f.fy);
@@ -224,13 +224,7 @@ mod tests {
     fn optional_pressure_column_is_used() {
         let csv = "p_Pa,fz_N,kappa,alpha_rad,gamma_rad,vx_mps\n260000,4000,0.05,0.02,0,16.7\n";
         let (out, _) = evaluate(&tyre(), csv, "t.csv").unwrap();
-        let row: Vec<f64> = out
-            .lines()
-            .nth(1)
-            .unwrap()
-            .split(',')
-            .map(|v| v.parse().unwrap())
-            .collect();
+        let row = first_row(&out);
         let f = tyre().forces(
             &MfInput::new(4000.0, 16.7)
                 .with_slip(0.05, 0.02)
