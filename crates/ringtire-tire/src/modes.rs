@@ -185,7 +185,7 @@ pub fn rolling_modes(tire: RigidRing, fz_n: f64, speed_kmh: f64) -> Result<Vec<M
     // Settle in steady free rolling under the load, then fix the axle at that height.
     let loaded: RigConfig = RigConfig {
         fz_n: Some(Schedule::Constant(fz_n)),
-        ..rig_config(speed_kmh)
+        ..RigConfig::at_speed(speed_kmh)
     };
     let mut rig = Rig::new(tire.clone(), loaded, plane)?;
     for _ in 0..3000 {
@@ -194,7 +194,7 @@ pub fn rolling_modes(tire: RigidRing, fz_n: f64, speed_kmh: f64) -> Result<Vec<M
     let height = rig.wheel_centre().z;
     let fixed = RigConfig {
         axle_height_m: Some(Schedule::Constant(height)),
-        ..rig_config(speed_kmh)
+        ..RigConfig::at_speed(speed_kmh)
     };
     let mut held = Rig::new(tire, fixed, plane)?;
     held.set_packed_state(rig.packed_state());
@@ -214,30 +214,8 @@ pub fn rolling_modes(tire: RigidRing, fz_n: f64, speed_kmh: f64) -> Result<Vec<M
     });
     let p = *held.tire().params();
     let r = held.output().contact.rl - held.output().belt_deflection[2];
-    let i_w = rig_config(speed_kmh).rim_inertia_kgm2 + held.tire().rim_share().i_polar;
+    let i_w = RigConfig::at_speed(speed_kmh).rim_inertia_kgm2 + held.tire().rim_share().i_polar;
     modes_of(&jac, |c| ring_motion(c, &p, r, Some((n, i_w))))
-}
-
-/// The rig of the modal analysis: flat road, free spin, defaults of [`RigConfig`].
-pub(crate) fn rig_config(speed_kmh: f64) -> RigConfig {
-    RigConfig {
-        speed_kmh: Schedule::Constant(speed_kmh),
-        fz_n: None,
-        axle_height_m: None,
-        slip_angle_deg: Schedule::default(),
-        camber_deg: Schedule::default(),
-        brake_torque_nm: Schedule::default(),
-        drive_torque_nm: Schedule::default(),
-        spin: crate::rig::Spin::Free,
-        wheel_speed_rpm: None,
-        surface: crate::rig::Surface::Flat,
-        drum_radius_m: None,
-        rim_inertia_kgm2: 0.2,
-        axle_mass_kg: 30.0,
-        axle_damping_nspm: 1000.0,
-        pressure_bar: None,
-        friction: 1.0,
-    }
 }
 
 /// Modes of the belt alone: tyre off the road, rim held fixed in space but spinning at
@@ -288,6 +266,23 @@ mod tests {
         residual: bool,
     }
 
+    const NO_DAMPER: Dampers = Dampers {
+        sidewall: false,
+        residual: false,
+    };
+    const SIDEWALL_ONLY: Dampers = Dampers {
+        sidewall: true,
+        residual: false,
+    };
+    const RESIDUAL_ONLY: Dampers = Dampers {
+        sidewall: false,
+        residual: true,
+    };
+    const BOTH_DAMPERS: Dampers = Dampers {
+        sidewall: true,
+        residual: true,
+    };
+
     /// The rolling yaw mode at 4000 N with the chosen yaw dampers; the camber damper is
     /// off whenever the sidewall yaw damper is (one DAMP_YAW feeds both).
     fn yaw_mode(on: Dampers, speed_kmh: f64) -> (Mode, RingParams) {
@@ -318,29 +313,13 @@ mod tests {
     /// time constant τ = σc/V, a Maxwell element).
     #[test]
     fn rolling_yaw_damping_is_sidewall_residual_and_patch_relaxation() {
-        let none = Dampers {
-            sidewall: false,
-            residual: false,
-        };
-        let (bare_slow, p) = yaw_mode(none, 2.0);
+        let (bare_slow, p) = yaw_mode(NO_DAMPER, 2.0);
         let k_yaw = p.c_bpsi + p.c_rpsi;
         let one_dof = |k: f64| k / (2.0 * (k_yaw * p.belt_ixx).sqrt());
         assert!(bare_slow.damping_ratio < 0.005, "{bare_slow:?}");
 
-        let (sidewall, with_sidewall) = yaw_mode(
-            Dampers {
-                sidewall: true,
-                residual: false,
-            },
-            2.0,
-        );
-        let (residual, with_residual) = yaw_mode(
-            Dampers {
-                sidewall: false,
-                residual: true,
-            },
-            2.0,
-        );
+        let (sidewall, with_sidewall) = yaw_mode(SIDEWALL_ONLY, 2.0);
+        let (residual, with_residual) = yaw_mode(RESIDUAL_ONLY, 2.0);
         let d_sidewall = sidewall.damping_ratio - bare_slow.damping_ratio;
         let d_residual = residual.damping_ratio - bare_slow.damping_ratio;
         println!("2 km/h: bare {bare_slow:?}, +k_bψ {d_sidewall:.4}, +k_rψ {d_residual:.4}");
@@ -349,7 +328,7 @@ mod tests {
 
         // Rolling at the seed's 39 km/h with no yaw damper: the patch yaw relaxation alone.
         let v = 39.0 / 3.6;
-        let (bare, _) = yaw_mode(none, 39.0);
+        let (bare, _) = yaw_mode(NO_DAMPER, 39.0);
         let x = std::f64::consts::TAU * bare.frequency_hz * SIGMA_C / v; // ωτ
         let k_eff = p.c_bpsi + p.c_rpsi * x * x / (1.0 + x * x);
         let maxwell = p.c_rpsi * x / (1.0 + x * x) / (2.0 * k_eff);
@@ -357,25 +336,9 @@ mod tests {
         assert!((bare.damping_ratio / maxwell - 1.0).abs() < 0.05);
 
         // All on: the three contributions add up to the whole (no other yaw damping).
-        let all = Dampers {
-            sidewall: true,
-            residual: true,
-        };
-        let (full, _) = yaw_mode(all, 39.0);
-        let (sidewall, _) = yaw_mode(
-            Dampers {
-                sidewall: true,
-                residual: false,
-            },
-            39.0,
-        );
-        let (residual, _) = yaw_mode(
-            Dampers {
-                sidewall: false,
-                residual: true,
-            },
-            39.0,
-        );
+        let (full, _) = yaw_mode(BOTH_DAMPERS, 39.0);
+        let (sidewall, _) = yaw_mode(SIDEWALL_ONLY, 39.0);
+        let (residual, _) = yaw_mode(RESIDUAL_ONLY, 39.0);
         let sum = sidewall.damping_ratio + residual.damping_ratio - bare.damping_ratio;
         println!("39 km/h: full {full:?}, sum of parts {sum:.4}");
         assert!((full.damping_ratio - sum).abs() < 0.005);

@@ -3,12 +3,10 @@
 //! model (seed Figs. 7–8: 10 mm cleat at 43.5°, 39 km/h, Fz 4000 N, TNO 205/60R15).
 
 use super::{EnvelopeParams, RoadContact};
-use crate::{EffectivePlane, Rig, RigConfig, RigidRing, RingOverrides};
+use crate::rig::{Rig, RigConfig, Schedule, bench_mf};
+use crate::{EffectivePlane, RigidRing, RingOverrides};
 use ringtire_core::Stopwatch;
 use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
-
-/// The tire of the seed's validation, embedded so the benchmark needs no files.
-const TIR: &str = include_str!("../../../../data/tir/TNO_car205_60R15.tir");
 
 /// Integration step [s], as in `scenarios/oblique_cleat_39kph.toml`: with the road
 /// input at RK4's stage positions ([`Rig::step_on`]) 1 ms changes every peak-to-peak
@@ -36,20 +34,24 @@ pub fn seed_oblique_cleat() -> Obstacle {
 /// the rig with the rigid-ring TNO 205/60R15 over the oblique cleat with 10 × 10 cams,
 /// step 1 ms, axle held at the height of 4000 N hub load, repeated for about 1.5 s.
 pub fn rig_oblique_cleat_rtf() -> f64 {
-    let mf = ringtire_mf::MagicFormula::from_tir_str(TIR, "TNO_car205_60R15.tir")
-        .expect("embedded .tir parses");
+    let mf = bench_mf();
     let params = EnvelopeParams::from_tir(mf.params()).expect("embedded .tir cams are valid");
     let tire = RigidRing::new(mf, &RingOverrides::default()).expect("ring tire builds");
     let road = seed_oblique_cleat();
     // the axle height that carries 4000 N at 39 km/h on the flat road
-    let loaded: RigConfig = toml::from_str("speed_kmh = 39.0\nfz_n = 4000.0").expect("rig table");
+    let loaded = RigConfig {
+        fz_n: Some(Schedule::Constant(4000.0)),
+        ..RigConfig::at_speed(39.0)
+    };
     let mut settle = Rig::new(tire.clone(), loaded, EffectivePlane::level(0.0)).expect("rig");
     for _ in 0..(0.5 / STEP_S) as usize {
         settle.step(STEP_S);
     }
     let height = settle.wheel_centre().z;
-    let fixed: RigConfig =
-        toml::from_str(&format!("speed_kmh = 39.0\naxle_height_m = {height}")).expect("rig table");
+    let fixed = RigConfig {
+        axle_height_m: Some(Schedule::Constant(height)),
+        ..RigConfig::at_speed(39.0)
+    };
     let steps = (RUN_S / STEP_S) as usize;
 
     let clock = Stopwatch::start();

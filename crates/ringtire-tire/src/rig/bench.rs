@@ -10,6 +10,11 @@ use crate::tire::EffectivePlane;
 /// The TNO 205/60R15 of the seed's validation, embedded so the benchmark needs no file.
 const BENCH_TIR: &str = include_str!("../../../../data/tir/TNO_car205_60R15.tir");
 
+/// The Magic Formula of the embedded TNO 205/60R15 (the tyre of every speed figure).
+pub(crate) fn bench_mf() -> MagicFormula {
+    MagicFormula::from_tir_str(BENCH_TIR, "TNO_car205_60R15.tir").expect("embedded file parses")
+}
+
 /// The integrator step the rig is timed at (and recommended at): RK4, 1 ms [s].
 pub const RECOMMENDED_STEP_S: f64 = 1e-3;
 
@@ -18,13 +23,11 @@ pub const RECOMMENDED_STEP_S: f64 = 1e-3;
 /// single-threaded for about 1.5 s of wall time. Time spent is the thread's CPU time
 /// where the OS reports it (Linux), else wall time.
 pub fn rig_flat_rtf() -> f64 {
-    let mf = MagicFormula::from_tir_str(BENCH_TIR, "TNO_car205_60R15.tir")
-        .expect("embedded file parses");
-    let ring = RigidRing::new(mf, &RingOverrides::default()).expect("ring parameters");
+    let ring = RigidRing::new(bench_mf(), &RingOverrides::default()).expect("ring parameters");
     let config = RigConfig {
         fz_n: Some(Schedule::Constant(4000.0)),
         slip_angle_deg: Schedule::Constant(1.0),
-        ..crate::modes::rig_config(39.0)
+        ..RigConfig::at_speed(39.0)
     };
     let mut rig = Rig::new(ring, config, EffectivePlane::level(0.0)).expect("rig");
     let clock = Stopwatch::start();

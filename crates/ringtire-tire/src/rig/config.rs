@@ -203,6 +203,29 @@ pub enum AxleSupport {
 }
 
 impl RigConfig {
+    /// The table `speed_kmh = <speed_kmh>` with every other key at its default (no
+    /// vertical support yet: set `fz_n` or `axle_height_m`).
+    pub(crate) fn at_speed(speed_kmh: f64) -> Self {
+        Self {
+            speed_kmh: Schedule::Constant(speed_kmh),
+            fz_n: None,
+            axle_height_m: None,
+            slip_angle_deg: Schedule::default(),
+            camber_deg: Schedule::default(),
+            brake_torque_nm: Schedule::default(),
+            drive_torque_nm: Schedule::default(),
+            spin: Spin::default(),
+            wheel_speed_rpm: None,
+            surface: Surface::default(),
+            drum_radius_m: None,
+            rim_inertia_kgm2: default_rim_inertia(),
+            axle_mass_kg: default_axle_mass(),
+            axle_damping_nspm: default_axle_damping(),
+            pressure_bar: None,
+            friction: default_friction(),
+        }
+    }
+
     /// Check the table: exactly one vertical support, finite values, spin and surface
     /// keys consistent. Errors name the key and what was expected.
     pub fn validate(&self) -> Result<AxleSupport, TireError> {
@@ -310,6 +333,12 @@ mod tests {
         assert_eq!(s.at(1.0), 5.0);
         assert_eq!(s.at(3.0), 5.0);
         assert_eq!(s.rate(0.5), 2.0);
+    }
+
+    #[test]
+    fn at_speed_is_the_table_with_only_the_speed() {
+        let parsed: RigConfig = toml::from_str("speed_kmh = 39.0").unwrap();
+        assert_eq!(RigConfig::at_speed(39.0), parsed);
     }
 
     #[test]
