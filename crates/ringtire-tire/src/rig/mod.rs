@@ -24,6 +24,7 @@ use nalgebra::Unit;
 use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
 use ringtire_road::Road;
 
+pub(crate) use bench::bench_mf;
 pub use bench::{RECOMMENDED_STEP_S, rig_flat_rtf};
 pub use config::{AxleSupport, RigConfig, Schedule, Spin, Surface};
 
@@ -292,23 +293,23 @@ impl<T: Tire> Rig<T> {
     pub fn step_on<R: Road + ?Sized>(&mut self, contact: &mut RoadContact, road: &R, h: f64) {
         let t0 = self.time;
         let (a, b) = self.patch.get();
-        let start = if self.plane.h > 0.0 && self.plane.t0 + self.plane.h == t0 {
+        let pose_start = self.stage_pose(0.0);
+        let mut start = if self.plane.h > 0.0 && self.plane.t0 + self.plane.h == t0 {
             self.plane.end
         } else {
-            contact.plane(road, &self.stage_pose(0.0), a, b)
+            contact.plane(road, &pose_start, a, b)
         };
         let pose_mid = self.stage_pose(0.5 * h);
         let pose_end = self.stage_pose(h);
         let mut mid = contact.plane(road, &pose_mid, a, b);
         let mut end = contact.plane(road, &pose_end, a, b);
-        let mut start = start;
         if contact.enveloper().is_some() && h > 0.0 {
             // dβy/dt consistent with the path of βy over the step: the derivative of the
             // parabola through the three values of tan βy (its Simpson integral over the
             // step is exactly the change of tan βy), divided by 1 + tan² βy, instead of
             // the enveloper's slope of the piecewise-linear node grid, which RK4 would
             // sample at three points.
-            let t0 = forward_slope(&start, &self.stage_pose(0.0));
+            let t0 = forward_slope(&start, &pose_start);
             let tm = forward_slope(&mid, &pose_mid);
             let te = forward_slope(&end, &pose_end);
             start.d_beta_y_dt = (-3.0 * t0 + 4.0 * tm - te) / h / (1.0 + t0 * t0);
