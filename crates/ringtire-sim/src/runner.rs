@@ -106,13 +106,12 @@ pub fn run<E: Experiment + ?Sized>(
 ) -> Result<RunOutput, SimError> {
     let channels = experiment.channels();
     let mut recorder = Recorder {
+        row: vec![0.0; channels.len()],
         recording: Recording::new(channels, steps / decimation + 1),
-        row: Vec::new(),
         period_s: decimation as f64 * step_s,
         tolerance_s: 1e-6 * step_s,
         next: 0,
     };
-    recorder.row.resize(recorder.recording.channels.len(), 0.0);
     let start = Instant::now();
     recorder.offer(experiment)?;
     let mut taken = 0;
