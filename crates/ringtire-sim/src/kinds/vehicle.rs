@@ -47,6 +47,8 @@ struct VehicleExperiment<T: Tire> {
     contacts: [RoadContact; 4],
     planes: [EffectivePlane; 4],
     stepped: bool,
+    /// Warnings from the construction (tire file, road), in front of the vehicle's own.
+    warnings: Vec<String>,
 }
 
 impl<T: Tire> VehicleExperiment<T> {
@@ -109,7 +111,11 @@ impl<T: Tire> Experiment for VehicleExperiment<T> {
     }
 
     fn warnings(&self) -> Vec<String> {
-        self.vehicle.warnings().to_vec()
+        self.warnings
+            .iter()
+            .chain(self.vehicle.warnings())
+            .cloned()
+            .collect()
     }
 }
 
@@ -141,14 +147,12 @@ pub fn build<T: Tire + Clone + 'static>(
         contacts: std::array::from_fn(|_| contact.clone()),
         planes: level,
         stepped: false,
+        warnings,
     };
     exp.update_planes();
     exp.vehicle = Vehicle::new(params, tire, init, &exp.planes).map_err(invalid)?;
     Ok(Setup {
-        experiment: Box::new(WithWarnings {
-            inner: exp,
-            warnings,
-        }),
+        experiment: Box::new(exp),
         time_channels: TIME_CHANNELS.iter().map(|s| s.to_string()).collect(),
         loops: vec![
             ["slip_ratio_fl".into(), "fx_fl".into()],
@@ -156,43 +160,6 @@ pub fn build<T: Tire + Clone + 'static>(
         ],
         metrics: vehicle_metrics(),
     })
-}
-
-/// An experiment with warnings from its construction in front of its own.
-struct WithWarnings<E> {
-    inner: E,
-    warnings: Vec<String>,
-}
-
-impl<E: Experiment> Experiment for WithWarnings<E> {
-    fn channels(&self) -> Vec<Channel> {
-        self.inner.channels()
-    }
-    fn time(&self) -> f64 {
-        self.inner.time()
-    }
-    fn step(&mut self, h: f64) -> Result<(), ModelError> {
-        self.inner.step(h)
-    }
-    fn sample(&mut self, out: &mut [f64]) {
-        self.inner.sample(out)
-    }
-    fn sample_time(&self) -> Option<f64> {
-        self.inner.sample_time()
-    }
-    fn finished(&self) -> bool {
-        self.inner.finished()
-    }
-    fn non_finite_state(&self) -> Option<String> {
-        self.inner.non_finite_state()
-    }
-    fn warnings(&self) -> Vec<String> {
-        self.warnings
-            .iter()
-            .cloned()
-            .chain(self.inner.warnings())
-            .collect()
-    }
 }
 
 /// Handling and braking metrics: extremes of lateral acceleration, roll, yaw rate, pitch,
