@@ -265,8 +265,7 @@ impl<T: Tire> System for WheelSystem<'_, T> {
         dy[n] = if self.locked {
             0.0
         } else {
-            let omega = input.omega_rim;
-            let brake = -self.held.capacity * omega.signum() * f64::from(omega != 0.0);
+            let brake = friction_brake(self.held.capacity, input.omega_rim);
             (t_tire + self.held.drive + brake) / self.inertia
         };
     }
@@ -278,8 +277,14 @@ fn ring_brake_torque(locked: bool, capacity: f64, other: f64, omega: f64) -> f64
     if locked {
         (-other).clamp(-capacity, capacity)
     } else {
-        -capacity * omega.signum() * f64::from(omega != 0.0)
+        friction_brake(capacity, omega)
     }
+}
+
+/// Brake friction torque on a spinning rim: the capacity [N m] opposing the spin ω, none
+/// at ω = 0.
+fn friction_brake(capacity: f64, omega: f64) -> f64 {
+    -capacity * omega.signum() * f64::from(omega != 0.0)
 }
 
 fn skew(r: &Vec3) -> SMatrix<f64, 3, 3> {
