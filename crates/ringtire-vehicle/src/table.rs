@@ -15,8 +15,6 @@ pub struct Table {
     y: Vec<f64>,
     /// Node slopes dy/dx from the Fritsch–Carlson rule.
     slope: Vec<f64>,
-    /// Straight lines between the points instead of PCHIP (input schedules).
-    linear: bool,
     /// Per interval i, the cubic y = y_i + d (c₁ + d (c₂ + d c₃)) in d = x − x_i: the
     /// Hermite form expanded once at construction.
     cubic: Vec<[f64; 3]>,
@@ -64,22 +62,22 @@ impl Table {
             x,
             y,
             slope,
-            linear: false,
             cubic: Vec::new(),
             inv_spacing: 0.0,
         };
-        t.expand();
+        t.expand(false);
         Ok(t)
     }
 
-    /// Fill the per-interval coefficients and the uniform-grid index from x, y, slope.
-    fn expand(&mut self) {
+    /// Fill the per-interval coefficients and the uniform-grid index from x, y, slope;
+    /// `linear`: straight lines between the points instead of PCHIP (input schedules).
+    fn expand(&mut self, linear: bool) {
         let n = self.x.len();
         self.cubic = (0..n - 1)
             .map(|i| {
                 let h = self.x[i + 1] - self.x[i];
                 let secant = (self.y[i + 1] - self.y[i]) / h;
-                if self.linear {
+                if linear {
                     return [secant, 0.0, 0.0];
                 }
                 // Cubic Hermite on [x_i, x_i + h] with end slopes m₀, m₁ in powers of d.
@@ -120,11 +118,10 @@ impl Table {
     /// held constant outside.
     pub fn new_linear(name: &str, x: Vec<f64>, y: Vec<f64>) -> Result<Self, VehicleError> {
         let mut t = Self::new(name, x, y)?;
-        t.linear = true;
         let n = t.x.len();
         t.slope[0] = 0.0;
         t.slope[n - 1] = 0.0;
-        t.expand();
+        t.expand(true);
         Ok(t)
     }
 
