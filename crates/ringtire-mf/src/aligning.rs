@@ -50,8 +50,7 @@ pub(crate) struct Aligning {
 
 impl Aligning {
     pub fn new(c: &Coefficients, k: &Common, fy: &PureFy, Kxk: f64, fz_m: f64, z: &Zeta) -> Self {
-        let (a, s) = (&c.aligning, &c.scaling);
-        let R0 = c.dimension.unloaded_radius;
+        let a = &c.aligning;
         let (dfz, dpi, g, gs) = (k.dfz, k.dpi, k.gamma, k.gamma_s);
         let SHt = a.qhz1 + a.qhz2 * dfz + (a.qhz3 + a.qhz4 * dfz) * gs; // (4.E35)
         let Kya_p = fy.Kya + EPS * sign_nz(fy.Kya); // (4.E39)
@@ -60,13 +59,11 @@ impl Aligning {
             * (1.0 - a.ppz1 * dpi)
             * (1.0 + a.qdz3 * g + a.qdz4 * g * g)
             * fz_m
-            * (R0 / k.fz0p)
-            * s.ltr
+            * k.f.dt_scale
             * z.z5; // (A60)
         let Bt = (a.qbz1 + a.qbz2 * dfz + a.qbz3 * dfz * dfz)
             * (1.0 + a.qbz4 * g + a.qbz5 * g.abs())
-            * s.lky
-            / k.lmuy_s; // (A58)
+            * k.f.lky_lmuy; // (A58)
         let ratio = Kxk / Kya_p;
         Aligning {
             Dt,
@@ -133,7 +130,7 @@ pub(crate) fn residual(
                 * gs
                 * s.lkzc
                 * zeta0)
-        * ka.lmuy_s
+        * ka.f.lmuy_s
         * sign(ka.vx)
         * if ka.alpha_star {
             ka.alpha_s.cos()
@@ -141,7 +138,7 @@ pub(crate) fn residual(
             ka.cos_alpha
         }
         + zeta8_m1; // (4.E47)
-    let Br = (a.qbz9 * s.lky / ka.lmuy_s + a.qbz10 * m.fy.By * m.fy.Cy) * z.z6; // (4.E45)
+    let Br = (a.qbz9 * ka.f.lky_lmuy + a.qbz10 * m.fy.By * m.fy.Cy) * z.z6; // (4.E45)
     let x = Br * alpha_r_eq;
     let mzr = Dr
         * match zeta7 {
@@ -169,7 +166,7 @@ pub(crate) fn mz(
     let (a, s) = (&c.aligning, &c.scaling);
     let R0 = c.dimension.unloaded_radius;
     let s_arm = R0
-        * (a.ssz1 + a.ssz2 * (m.fy_c / c.vertical.fnomin) + (a.ssz3 + a.ssz4 * k.dfz) * k.gamma)
+        * (a.ssz1 + a.ssz2 * (m.fy_c * k.f.inv_fnomin) + (a.ssz3 + a.ssz4 * k.dfz) * k.gamma)
         * s.ls; // (A56)
     if version == MfVersion::Mf52 {
         -t * (m.fy_c - m.SVyk) + mzr + s_arm * m.fx // MF-Tyre 5.2 manual (via MFeval)
@@ -194,7 +191,8 @@ fn turn_slip_moment(c: &Coefficients, k: &Common, z: &Zeta, m: &MzInputs) -> (f6
         // DEVIATION: MFeval evaluates 0/0 here (NaN); with no load there is no moment.
         return (0.0, Zeta7::Real(1.0), 0.0);
     }
-    let mut Mzp_inf = t.qcrp1 * m.fy.muy.abs() * R0 * fz * (fz / k.fz0p).sqrt() * c.scaling.lmp; // (4.95)
+    let mut Mzp_inf =
+        t.qcrp1 * m.fy.muy.abs() * R0 * fz * (fz * k.f.inv_fz0p).sqrt() * c.scaling.lmp; // (4.95)
     if Mzp_inf < 0.0 {
         Mzp_inf = 1e-6;
     }

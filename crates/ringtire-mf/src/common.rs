@@ -6,6 +6,7 @@
 use crate::conditions::Conditions;
 use crate::lanes;
 use crate::params::Coefficients;
+use crate::scaled::Scaled;
 
 /// Small value against singularities [P2012 (4.E6a)].
 pub(crate) const EPS: f64 = 1e-6;
@@ -117,13 +118,13 @@ impl Zeta {
 
 /// Per-evaluation basic quantities.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Common {
+pub(crate) struct Common<'a> {
+    /// The tyre's folded constants.
+    pub f: &'a Scaled,
     pub fz: f64,
     pub kappa: f64,
     pub gamma: f64,
     pub vx: f64,
-    /// Fz0' = LFZO·FNOMIN [P2012 (4.E1)].
-    pub fz0p: f64,
     /// dfz [P2012 (4.E2a)].
     pub dfz: f64,
     /// dpi [P2012 (4.E2b)].
@@ -136,12 +137,6 @@ pub(crate) struct Common {
     pub cos_alpha_p: f64,
     /// cos α (limited α).
     pub cos_alpha: f64,
-    /// λ*μx, λ*μy [P2012 (4.E7)] (LMUV = 0 as in MFeval).
-    pub lmux_s: f64,
-    pub lmuy_s: f64,
-    /// λ'μx, λ'μy [P2012 (4.E8)] with Aμ = 1 (MFeval: matches TNO).
-    pub lmux_p: f64,
-    pub lmuy_p: f64,
     /// Low-speed smooth factor.
     pub smooth: f64,
     pub low_speed: bool,
@@ -149,30 +144,29 @@ pub(crate) struct Common {
     pub limits: bool,
 }
 
-impl Common {
-    pub fn new(c: &Coefficients, s: &Conditions, alpha_star: bool, limits: bool) -> Self {
-        let fz0p = c.scaling.lfzo * c.vertical.fnomin; // (4.E1)
-        let dfz = (s.fz - fz0p) / fz0p; // (4.E2a)
-        let dpi = (s.p - c.operating_conditions.nompres) / c.operating_conditions.nompres; // (4.E2b)
+impl<'a> Common<'a> {
+    pub fn new(
+        c: &Coefficients,
+        f: &'a Scaled,
+        s: &Conditions,
+        alpha_star: bool,
+        limits: bool,
+    ) -> Self {
+        let dfz = (s.fz - f.fz0p) * f.inv_fz0p; // (4.E2a)
+        let dpi = (s.p - c.operating_conditions.nompres) * f.inv_nompres; // (4.E2b)
         let gamma_s = if alpha_star { s.gamma.sin() } else { s.gamma }; // (4.E4)
-        // Aμ = 1 and LMUV = 0: λ*μ = λ'μ = λμ (4.E7), (4.E8).
-        let (lmux, lmuy) = (c.scaling.lmux, c.scaling.lmuy);
         Common {
+            f,
             fz: s.fz,
             kappa: s.kappa,
             gamma: s.gamma,
             vx: s.vx,
-            fz0p,
             dfz,
             dpi,
             alpha_s: 0.0,
             gamma_s,
             cos_alpha_p: 0.0,
             cos_alpha: 1.0,
-            lmux_s: lmux,
-            lmuy_s: lmuy,
-            lmux_p: lmux,
-            lmuy_p: lmuy,
             smooth: s.smooth,
             low_speed: s.flags.contains(crate::conditions::LimitFlags::LOW_SPEED),
             alpha_star,

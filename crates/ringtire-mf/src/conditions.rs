@@ -160,6 +160,7 @@ pub(crate) struct Conditions {
 
 impl Conditions {
     /// MFeval `parseInputs` (steady state, called from MATLAB: userDynamics = 0).
+    #[inline(always)]
     pub fn new(params: &MfParams, input: &MfInput, limits: bool) -> Self {
         let c = &params.c;
         let fz_u = input.fz.max(0.0);

@@ -32,15 +32,15 @@ impl PureFy {
 #[inline]
 pub(crate) fn kya_arg(c: &Coefficients, k: &Common, gamma_s: f64) -> f64 {
     let y = &c.lateral;
-    (k.fz / k.fz0p) / ((y.pky2 + y.pky5 * gamma_s * gamma_s) * (1.0 + y.ppy2 * k.dpi))
+    (k.fz * k.f.inv_fz0p) / ((y.pky2 + y.pky5 * gamma_s * gamma_s) * (1.0 + y.ppy2 * k.dpi))
 }
 
 /// Cornering stiffness Kyα at inclination `gamma_s` [P2012 (4.E25)], given
 /// `sine` = sin(PKY4·atan(`kya_arg`)).
 #[inline]
 pub(crate) fn kya_with(c: &Coefficients, k: &Common, z3: f64, gamma_s: f64, sine: f64) -> f64 {
-    let (y, s) = (&c.lateral, &c.scaling);
-    y.pky1 * k.fz0p * (1.0 + y.ppy1 * k.dpi) * (1.0 - y.pky3 * gamma_s.abs()) * sine * z3 * s.lky
+    let y = &c.lateral;
+    k.f.kya_peak * (1.0 + y.ppy1 * k.dpi) * (1.0 - y.pky3 * gamma_s.abs()) * z3 * sine
 }
 
 /// Kyα at inclination `gamma_s` on its own (outside the batched evaluation).
@@ -51,6 +51,7 @@ pub(crate) fn kya(c: &Coefficients, k: &Common, z3: f64, gamma_s: f64) -> f64 {
 
 /// The coefficients of Fy0 at inclination `gamma_s` (γ*) with its cornering stiffness
 /// `Kya` [P2012 (4.E20)–(4.E30)]; `Kya0` (at γ = 0) enters with turn slip, which `z` carries.
+#[inline(always)]
 pub(crate) fn pure(
     c: &Coefficients,
     version: MfVersion,
@@ -62,7 +63,7 @@ pub(crate) fn pure(
 ) -> PureFy {
     let (y, s) = (&c.lateral, &c.scaling);
     let (dfz, dpi, fz) = (k.dfz, k.dpi, k.fz);
-    let SVyg = fz * (y.pvy3 + y.pvy4 * dfz) * gamma_s * s.lkyc * k.lmuy_p * z.z2; // (4.E28)
+    let SVyg = fz * (y.pvy3 + y.pvy4 * dfz) * gamma_s * s.lkyc * k.f.lmuy_p * z.z2; // (4.E28)
     let signKya = sign_nz(Kya);
     let mut SHy = if version == MfVersion::Mf52 {
         // MF-Tyre 5.2 manual (via MFeval); the turn-slip shift is not part of MF 5.2.
@@ -79,17 +80,17 @@ pub(crate) fn pure(
             + zeta4
             - 1.0 // (4.E27)
     };
-    let mut SVy = fz * (y.pvy1 + y.pvy2 * dfz) * s.lvy * k.lmuy_p * z.z2 + SVyg; // (4.E29)
+    let mut SVy = fz * (y.pvy1 + y.pvy2 * dfz) * s.lvy * k.f.lmuy_p * z.z2 + SVyg; // (4.E29)
     if k.low_speed {
         SVy *= k.smooth;
         SHy *= k.smooth;
     }
     let alpha_y = k.alpha_s + SHy; // (4.E20)
-    let Cy = y.pcy1 * s.lcy; // (4.E21)
+    let Cy = k.f.cy; // (4.E21)
     let mut muy = (y.pdy1 + y.pdy2 * dfz)
         * (1.0 + y.ppy3 * dpi + y.ppy4 * dpi * dpi)
         * (1.0 - y.pdy3 * gamma_s * gamma_s)
-        * k.lmuy_s; // (4.E23)
+        * k.f.lmuy_s; // (4.E23)
     let Dy = muy * fz * z.z2; // (4.E22)
     let mut Ey = (y.pey1 + y.pey2 * dfz)
         * (1.0 + y.pey5 * gamma_s * gamma_s - (y.pey3 + y.pey4 * gamma_s) * sign_nz(alpha_y))

@@ -41,6 +41,7 @@ pub mod params;
 mod patch;
 mod radii;
 mod rolling;
+mod scaled;
 pub mod tir;
 mod turn_slip;
 pub mod units;

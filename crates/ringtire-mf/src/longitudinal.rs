@@ -28,11 +28,11 @@ impl PureFx {
 pub(crate) fn pure(c: &Coefficients, k: &Common, z: &Zeta) -> PureFx {
     let (l, s) = (&c.longitudinal, &c.scaling);
     let (dfz, dpi, fz) = (k.dfz, k.dpi, k.fz);
-    let Cx = l.pcx1 * s.lcx; // (4.E11)
+    let Cx = k.f.cx; // (4.E11)
     let mut mux = (l.pdx1 + l.pdx2 * dfz)
         * (1.0 + l.ppx3 * dpi + l.ppx4 * dpi * dpi)
         * (1.0 - l.pdx3 * k.gamma * k.gamma)
-        * k.lmux_s; // (4.E13)
+        * k.f.lmux_s; // (4.E13)
     if fz == 0.0 {
         mux = 0.0;
     }
@@ -44,7 +44,7 @@ pub(crate) fn pure(c: &Coefficients, k: &Common, z: &Zeta) -> PureFx {
         * s.lkx; // (4.E15)
     let Bx = Kxk / (Cx * Dx + EPS * sign_nz(Dx)); // (4.E16)
     let mut SHx = (l.phx1 + l.phx2 * dfz) * s.lhx; // (4.E17)
-    let mut SVx = fz * (l.pvx1 + l.pvx2 * dfz) * s.lvx * k.lmux_p * z.z1; // (4.E18)
+    let mut SVx = fz * (l.pvx1 + l.pvx2 * dfz) * s.lvx * k.f.lmux_p * z.z1; // (4.E18)
     if k.low_speed {
         SVx *= k.smooth;
         SHx *= k.smooth;

@@ -10,6 +10,7 @@ use crate::conditions::{Conditions, LimitFlags, MfInput};
 use crate::error::{TirError, TirWarning};
 use crate::overturning::Overturning;
 use crate::params::{MfParams, MfVersion};
+use crate::scaled::Scaled;
 use crate::vertical::{self, VerticalState};
 use crate::{lanes, lateral, longitudinal, patch, radii, rolling, tir, turn_slip};
 
@@ -133,6 +134,7 @@ pub struct MfOutput {
 #[derive(Debug, Clone)]
 pub struct MagicFormula {
     params: MfParams,
+    scaled: Scaled,
     warnings: Vec<TirWarning>,
     options: MfOptions,
     origin: String,
@@ -159,6 +161,7 @@ impl MagicFormula {
     /// A model from parameters built or edited in code.
     pub fn from_params(params: MfParams, warnings: Vec<TirWarning>, origin: &str) -> Self {
         Self {
+            scaled: Scaled::new(&params.c),
             params,
             warnings,
             options: MfOptions::default(),
@@ -310,11 +313,12 @@ impl MagicFormula {
     /// (`lanes`). `alpha_trail` is the (limited) slip angle of a second trail (the trail
     /// returned is at α without it).
     #[allow(non_snake_case)]
+    #[inline(always)]
     fn forces_at(&self, s: &Conditions, omega: f64, alpha_trail: Option<f64>) -> (MfForces, Trail) {
         let c = &self.params.c;
         let version = self.params.version;
         let o = self.options;
-        let k = Common::new(c, s, o.alpha_star, o.limits);
+        let k = Common::new(c, &self.scaled, s, o.alpha_star, o.limits);
         // A second trail at α itself is the first one.
         let kt = alpha_trail.filter(|&a| a != s.alpha).map(|a| k.at_alpha(a));
         let z = if o.turn_slip {
@@ -327,7 +331,7 @@ impl MagicFormula {
         } else {
             s.fz
         };
-        let ov = Overturning::new(c, s.fz);
+        let ov = Overturning::new(c, &self.scaled, s.fz);
 
         // Stage 1: the slopes Kyα (at γ* and 0), SVyκ's shape and Mx's load terms.
         let y = &c.lateral;
@@ -379,7 +383,7 @@ impl MagicFormula {
         let SVyk = lateral::sv_yk(c, &k, &z, fy0.muy, h1[2]);
         let fy = Gyk * fy0_value + SVyk; // (4.E58)
         let mx = ov.mx(c, s.gamma, k.dpi, fy, h1[3], a1[4]);
-        let my = rolling::my(c, version, s, fx);
+        let my = rolling::my(c, &self.scaled, version, s, fx);
         let m = MzInputs {
             fz_m,
             phit: s.phit,
@@ -491,7 +495,7 @@ impl MagicFormula {
             omega: None,
         };
         let s = Conditions::new(&self.params, &input, false);
-        let k = Common::new(c, &s, self.options.alpha_star, false);
+        let k = Common::new(c, &self.scaled, &s, self.options.alpha_star, false);
         let kxk = longitudinal::pure(c, &k, &Zeta::NONE).Kxk;
         (kxk, lateral::kya(c, &k, 1.0, k.gamma_s))
     }

@@ -4,18 +4,20 @@
 #![allow(non_snake_case)]
 
 use crate::params::Coefficients;
+use crate::scaled::Scaled;
 
 /// The load as Mx uses it [N], and the arguments of its two load-only arc tangents.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Overturning {
     fz: f64,
+    inv_fnomin: f64,
     /// (QSX6·Fz/Fz0)² and QSX11·Fz/Fz0.
     pub atan_args: [f64; 2],
 }
 
 impl Overturning {
     /// At load `fz` [N].
-    pub fn new(c: &Coefficients, fz: f64) -> Self {
+    pub fn new(c: &Coefficients, f: &Scaled, fz: f64) -> Self {
         let q = &c.overturning;
         let fzmin = c.load_range.fzmin;
         // MFeval, "empirically discovered": below FZMIN the load enters as Fz·(Fz/FZMIN)².
@@ -24,9 +26,10 @@ impl Overturning {
         } else {
             fz
         };
-        let fzn = fz / c.vertical.fnomin;
+        let fzn = fz * f.inv_fnomin;
         Overturning {
             fz,
+            inv_fnomin: f.inv_fnomin,
             atan_args: [(q.qsx6 * fzn).powi(2), q.qsx11 * fzn],
         }
     }
@@ -45,7 +48,7 @@ impl Overturning {
         let (q, s) = (&c.overturning, &c.scaling);
         let R0 = c.dimension.unloaded_radius;
         let fz = self.fz;
-        let fyn = fy / c.vertical.fnomin;
+        let fyn = fy * self.inv_fnomin;
         let lateral = (q.qsx7 * gamma + q.qsx8 * (q.qsx9 * fyn).atan()).sin();
         R0 * fz
             * s.lmx

@@ -6,15 +6,15 @@ use std::f64::consts::FRAC_PI_2;
 
 use crate::conditions::Conditions;
 use crate::params::{Coefficients, MfVersion};
+use crate::scaled::Scaled;
 
 /// My [N m]: negative when rolling forward (ISO-W).
 /// Load, slip and speed enter unlimited; inclination and pressure limited (MFeval).
-pub(crate) fn my(c: &Coefficients, version: MfVersion, s: &Conditions, fx: f64) -> f64 {
+pub(crate) fn my(c: &Coefficients, f: &Scaled, version: MfVersion, s: &Conditions, fx: f64) -> f64 {
     let (fz_u, kappa_u, vx, gamma, p) = (s.fz_u, s.kappa_u, s.vx, s.gamma, s.p);
     let r = &c.rolling;
     let R0 = c.dimension.unloaded_radius;
     let Fz0 = c.vertical.fnomin;
-    let V0 = c.model.longvl;
     let vxlow = c.model.vxlow;
     let fzmin = c.load_range.fzmin;
     if vx == 0.0 {
@@ -26,15 +26,16 @@ pub(crate) fn my(c: &Coefficients, version: MfVersion, s: &Conditions, fx: f64) 
     } else {
         fz_u
     };
-    let vn = vx / V0;
-    let base = r.qsy1 + r.qsy2 * (fx / Fz0) + r.qsy3 * vn.abs() + r.qsy4 * vn.powi(4);
+    let vn = vx * f.inv_longvl;
+    let fzn = fz * f.inv_fnomin;
+    let base = r.qsy1 + r.qsy2 * (fx * f.inv_fnomin) + r.qsy3 * vn.abs() + r.qsy4 * vn.powi(4);
     let mut my = if version == MfVersion::Mf52 {
         -R0 * fz * c.scaling.lmy * base // MF-Tyre 5.2 manual (via MFeval)
     } else {
         -R0 * Fz0
             * c.scaling.lmy
-            * (base + (r.qsy5 + r.qsy6 * (fz / Fz0)) * gamma * gamma)
-            * ((fz / Fz0).powf(r.qsy7) * pow_unless_one(p / c.operating_conditions.nompres, r.qsy8)) // (A48)
+            * (base + (r.qsy5 + r.qsy6 * fzn) * gamma * gamma)
+            * (fzn.powf(r.qsy7) * pow_unless_one(p * f.inv_nompres, r.qsy8)) // (A48)
     };
     if vx < 0.0 {
         my = -my;
