@@ -397,3 +397,83 @@ fn twisted_road_gives_its_twist() {
     assert!((e.twist - k).abs() < 1e-9, "twist {}", e.twist);
     assert!(e.beta_y.abs() < 1e-12);
 }
+
+/// The enveloper against the definition, computed by brute force: road samples every
+/// ROAD_INCREMENT along each row at the path positions i·ROAD_INCREMENT (the wheel drives
+/// along +x, so the path coordinate is the earth x), linear in between on the fine grid
+/// of ROAD_INCREMENT/4; the height of a cam resting at fine point n is the maximum over
+/// every fine point within the reach of `h − z_low` (seed Eq. 2, no pruning); a cam
+/// between fine points is interpolated linearly. Every cam height must agree to 1e-12 m
+/// on a rough road (ISO 8608 class C, both tracks across the rows), on the oblique
+/// cleat and on the cleat laid on the rough road, driving forwards at the rig's and the
+/// vehicle's update distances, backwards, standing and jumping.
+#[test]
+fn cam_heights_equal_the_brute_force_maximum() {
+    use ringtire_road::iso8608::Iso8608;
+    use ringtire_road::{AnyRoad, Layers};
+    let p = EnvelopeParams::tno_205_60r15();
+    let rough = Iso8608 {
+        length: 20.0,
+        ..Iso8608::bad_asphalt(3)
+    }
+    .generate();
+    let oblique = cleat(0.01, 0.02, 1.2, 43.5);
+    let both = Layers {
+        layers: vec![AnyRoad::Profile(rough.clone()), AnyRoad::Obstacle(oblique)],
+    };
+    let roads: [(&str, &dyn Road); 3] = [("rough", &rough), ("cleat", &oblique), ("both", &both)];
+    let h = p.road_increment / 4.0;
+    let w = (contour_reach(p.max_step, p.a_e, p.b_e, p.c_e) / h).floor() as i64;
+    let contour: Vec<f64> = (0..=w)
+        .map(|d| contour_height(d as f64 * h, p.a_e, p.b_e, p.c_e))
+        .collect();
+    let (nw, nl) = (p.n_width, p.n_length);
+    let y0 = 0.6; // between the tracks (±0.75 m): the rows see both
+    for (name, road) in roads {
+        let mut env = Enveloper::new(p, B).unwrap();
+        let fine = |f: i64, y: f64| {
+            let i = f.div_euclid(4);
+            let t = f.rem_euclid(4) as f64 / 4.0;
+            let z0 = road.height(i as f64 * p.road_increment, y0 + y);
+            let z1 = road.height((i + 1) as f64 * p.road_increment, y0 + y);
+            z0 + t * (z1 - z0)
+        };
+        let node = |n: i64, y: f64| {
+            (-w..=w)
+                .map(|d| fine(n + d, y) - contour[d.unsigned_abs() as usize])
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        let moves = [0.0054, 0.0054, 0.022, 0.0, -0.0031, 0.0054, 0.3, 0.022, 0.0011];
+        let mut x = 0.55;
+        let mut z = vec![0.0; nw * nl];
+        let mut worst: f64 = 0.0;
+        for i in 0..160 {
+            x += moves[i % moves.len()];
+            env.update(road, &pose(x, y0, 0.0, 10.0), A, B);
+            env.cam_heights_into(&mut z);
+            let e = *env.envelope();
+            let (mut zf, mut zr, mut moment) = (0.0, 0.0, 0.0);
+            for (j, &y) in env.rows_y().iter().enumerate() {
+                for k in 0..nl {
+                    let u = (x - 0.5 * e.spacing + e.spacing * k as f64 / (nl - 1) as f64) / h;
+                    let n = u.floor() as i64;
+                    let (a, b) = (node(n, y), node(n + 1, y));
+                    let expect = a + (u - n as f64) * (b - a);
+                    worst = worst.max((z[j * nl + k] - expect).abs());
+                    moment += y * expect;
+                    if k == 0 {
+                        zr += expect / nw as f64;
+                    }
+                    if k == nl - 1 {
+                        zf += expect / nw as f64;
+                    }
+                }
+            }
+            let yy: f64 = env.rows_y().iter().map(|y| y * y).sum();
+            assert!((e.height - 0.5 * (zf + zr)).abs() < 1e-12, "{name}: w at {x}");
+            assert!((e.beta_y.tan() - (zf - zr) / e.spacing).abs() < 1e-10);
+            assert!((e.beta_x.tan() - moment / (nl as f64 * yy)).abs() < 1e-10);
+        }
+        assert!(worst < 1e-12, "{name}: cam heights differ by {worst} m");
+    }
+}
