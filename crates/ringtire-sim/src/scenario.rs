@@ -80,6 +80,10 @@ pub struct TireSection {
     pub enveloping: bool,
     /// Optional rigid-ring parameter overrides (TOML), relative to the scenario file.
     pub ring: Option<PathBuf>,
+    /// Record the rolling tire's modal coordinates as `mode.<name>` channels
+    /// (`ringtire_tire::modes::ModalFilter`; rigid ring on the rig only).
+    #[serde(default)]
+    pub modal_coordinates: bool,
 }
 
 fn yes() -> bool {

@@ -107,6 +107,63 @@ fn the_rig_rolls_over_an_enveloped_cleat() {
     assert!(p2p > 100.0, "the cleat excites fx: {p2p} N");
 }
 
+/// The seed's oblique-cleat validation (Figs. 7–8) as shipped: every rigid-ring mode the
+/// seed names is a PSD peak within 10 % of the seed's frequency (the tolerance of the
+/// issue's modal check) in the channel that carries it, and ΔFx is about four times ΔFy
+/// ("the former is four times higher": 3.5–4.5 accepted).
+#[test]
+fn the_oblique_cleat_scenario_shows_the_seeds_modes_as_psd_peaks() {
+    let dir = scratch("oblique");
+    let summary = run_scenario(
+        &root().join("scenarios/oblique_cleat_39kph.toml"),
+        &dir.join("out"),
+    )
+    .unwrap();
+    let peaks = |channel: &str| -> Vec<f64> {
+        summary.metrics["psd_peaks_hz"][channel]
+            .as_array()
+            .unwrap_or_else(|| panic!("no peaks for {channel}"))
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect()
+    };
+    for (mode, seed_hz, channel) in [
+        ("in-phase rotation", 35.0, "delta.fx"),
+        ("in-phase rotation", 35.0, "delta.omega"),
+        ("camber", 43.0, "delta.fy"),
+        ("camber", 43.0, "delta.mode.camber"),
+        ("yaw", 51.0, "delta.mode.yaw"),
+        ("vertical", 78.0, "delta.fz"),
+        ("anti-phase rotation", 86.0, "delta.omega"),
+    ] {
+        let found = peaks(channel);
+        assert!(
+            found.iter().any(|f| (f / seed_hz - 1.0).abs() < 0.10),
+            "{mode} ({seed_hz} Hz) not among the {channel} peaks {found:?}"
+        );
+    }
+    let ratio = summary.metrics["delta_fx_over_delta_fy_p2p"]
+        .as_f64()
+        .unwrap();
+    assert!((3.5..4.5).contains(&ratio), "ΔFx/ΔFy = {ratio}");
+}
+
+#[test]
+fn modal_coordinates_need_the_rigid_ring() {
+    let dir = scratch("modalkey");
+    let file = dir.join("rig.toml");
+    let text = rig_scenario("").replace(
+        "model = \"rigid_ring\"",
+        "model = \"mf_relaxed\"\nmodal_coordinates = true",
+    );
+    std::fs::write(&file, text).unwrap();
+    let msg = run_scenario(&file, &dir.join("out"))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("tire.modal_coordinates"), "{msg}");
+    assert!(!dir.join("out").exists());
+}
+
 #[test]
 fn an_unknown_rig_key_names_the_file_line_and_key() {
     let dir = scratch("rigkey");

@@ -1,10 +1,12 @@
 //! Modal analysis of the rigid-ring tyre: linearise the loaded, rolling tyre on the rig
 //! (axle fixed in space, wheel free to spin) by central finite differences of the model's
 //! own state derivative, solve the eigenproblem of the Jacobian (faer), and name each
-//! oscillatory mode after the motion that carries most of its kinetic energy.
+//! oscillatory mode after the motion that carries most of its kinetic energy. The same
+//! linearisation splits a simulated response into its modes ([`ModalFilter`]).
 
-use faer::Mat;
-use ringtire_core::{OdeState, Vec3};
+use faer::linalg::solvers::DenseSolveCore;
+use faer::{Mat, c64};
+use ringtire_core::{Channel, OdeState, Vec3};
 use serde::Serialize;
 
 use crate::TireError;
@@ -59,6 +61,24 @@ struct Motion {
 }
 
 impl Motion {
+    /// The belt velocity (index in the packed [`RingState`]) that carries the largest
+    /// share of the energy, and its unit.
+    fn carrier(&self) -> (usize, &'static str) {
+        let (_, index, unit) = [
+            (self.longitudinal, BELT_VELOCITY, "m/s"),
+            (self.lateral, BELT_VELOCITY + 1, "m/s"),
+            (self.vertical, BELT_VELOCITY + 2, "m/s"),
+            (self.camber, BELT_RATE, "rad/s"),
+            (self.yaw, BELT_RATE + 2, "rad/s"),
+            (self.rotation, BELT_RATE + 1, "rad/s"),
+        ]
+        .into_iter()
+        .fold((f64::NEG_INFINITY, BELT_RATE + 1, "rad/s"), |acc, c| {
+            if c.0 > acc.0 { c } else { acc }
+        });
+        (index, unit)
+    }
+
     fn name(&self) -> &'static str {
         let candidates = [
             (self.longitudinal, "longitudinal"),
@@ -87,16 +107,20 @@ impl Motion {
     }
 }
 
-/// Modes of a linear system `jac`, named by `motion(eigenvector)`; only oscillatory modes
-/// (Im λ > 0 and above 1 Hz) are returned, sorted by frequency.
-fn modes_of(
-    jac: &Mat<f64>,
-    motion: impl Fn(&dyn Fn(usize) -> (f64, f64)) -> Motion,
-) -> Result<Vec<Mode>, TireError> {
-    let evd = jac.eigen().map_err(|e| TireError::Config {
+/// The eigen-decomposition of `jac`.
+fn eigen(jac: &Mat<f64>) -> Result<faer::linalg::solvers::Eigen<f64>, TireError> {
+    jac.eigen().map_err(|e| TireError::Config {
         key: "modes".into(),
         message: format!("eigen-decomposition failed: {e:?}"),
-    })?;
+    })
+}
+
+/// The oscillatory eigenpairs of `evd` (Im λ > 0 and above 1 Hz), sorted by frequency:
+/// each mode, named by `motion(eigenvector)`, with its eigenvector's column.
+fn oscillatory(
+    evd: &faer::linalg::solvers::Eigen<f64>,
+    motion: impl Fn(&dyn Fn(usize) -> (f64, f64)) -> Motion,
+) -> Vec<(Mode, usize, Motion)> {
     let s = evd.S().column_vector();
     let u = evd.U();
     let mut modes = Vec::new();
@@ -112,14 +136,29 @@ fn modes_of(
             let c = u[(i, k)];
             (c.re, c.im)
         };
-        modes.push(Mode {
-            name: motion(&component).name(),
+        let m = motion(&component);
+        let mode = Mode {
+            name: m.name(),
             frequency_hz: f,
             damping_ratio: -re / magnitude,
-        });
+        };
+        modes.push((mode, k, m));
     }
-    modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-    Ok(modes)
+    modes.sort_by(|a, b| a.0.frequency_hz.total_cmp(&b.0.frequency_hz));
+    modes
+}
+
+/// Modes of a linear system `jac`, named by `motion(eigenvector)`; only oscillatory modes
+/// (Im λ > 0 and above 1 Hz) are returned, sorted by frequency.
+fn modes_of(
+    jac: &Mat<f64>,
+    motion: impl Fn(&dyn Fn(usize) -> (f64, f64)) -> Motion,
+) -> Result<Vec<Mode>, TireError> {
+    let evd = eigen(jac)?;
+    Ok(oscillatory(&evd, motion)
+        .into_iter()
+        .map(|(mode, _, _)| mode)
+        .collect())
 }
 
 fn energy(weight: f64, c: (f64, f64)) -> f64 {
@@ -165,6 +204,49 @@ fn ring_motion(
     }
 }
 
+/// The tyre rolling steadily on the rig, linearised over its tyre states and rim spin
+/// (the axle held where it is): the state it was taken at, the Jacobian, and what names
+/// its modes.
+struct Linearised {
+    y0: Vec<f64>,
+    jac: Mat<f64>,
+    params: crate::RingParams,
+    /// Height of the belt centre above the contact point [m].
+    contact_radius: f64,
+    /// Spin inertia of the rim with the tyre's rim share [kg m²].
+    rim_inertia: f64,
+}
+
+impl Linearised {
+    /// Linearise `held` (settled in steady rolling; axle states frozen) with the rig's
+    /// rim inertia `rim_inertia_kgm2`.
+    fn of(held: &Rig<RigidRing>, rim_inertia_kgm2: f64) -> Self {
+        let n = RingState::LEN;
+        let y_all = held.packed_state().to_vec();
+        // Modal states: the tyre's and the rim spin (axle height and travel excluded).
+        let y0: Vec<f64> = y_all[..=n].to_vec();
+        let mut full = y_all.clone();
+        let mut dfull = vec![0.0; y_all.len()];
+        let jac = jacobian(&y0, |y, dy| {
+            full[..=n].copy_from_slice(y);
+            held.derivative_of(&full, &mut dfull);
+            dy.copy_from_slice(&dfull[..=n]);
+        });
+        Self {
+            y0,
+            jac,
+            params: *held.tire().params(),
+            contact_radius: held.output().contact.rl - held.output().belt_deflection[2],
+            rim_inertia: rim_inertia_kgm2 + held.tire().rim_share().i_polar,
+        }
+    }
+
+    fn motion(&self, c: &dyn Fn(usize) -> (f64, f64)) -> Motion {
+        let rim = Some((RingState::LEN, self.rim_inertia));
+        ring_motion(c, &self.params, self.contact_radius, rim)
+    }
+}
+
 /// Modes of the loaded tyre rolling at `speed_kmh` under `fz_n` on the rig: the axle is
 /// held at the height that carries `fz_n` in steady free rolling, the rim spins freely
 /// with the rig's default rim inertia (0.2 kg m² plus the tyre's rim share).
@@ -196,26 +278,104 @@ pub fn rolling_modes(tire: RigidRing, fz_n: f64, speed_kmh: f64) -> Result<Vec<M
         axle_height_m: Some(Schedule::Constant(height)),
         ..RigConfig::at_speed(speed_kmh)
     };
+    let rim_inertia = fixed.rim_inertia_kgm2;
     let mut held = Rig::new(tire, fixed, plane)?;
     held.set_packed_state(rig.packed_state());
     for _ in 0..2000 {
         held.step(5e-4);
     }
-    let n = RingState::LEN;
-    let y_all = held.packed_state().to_vec();
-    // Modal states: the tyre's and the rim spin (axle height and travel excluded).
-    let y0: Vec<f64> = y_all[..=n].to_vec();
-    let mut full = y_all.clone();
-    let mut dfull = vec![0.0; y_all.len()];
-    let jac = jacobian(&y0, |y, dy| {
-        full[..=n].copy_from_slice(y);
-        held.derivative_of(&full, &mut dfull);
-        dy.copy_from_slice(&dfull[..=n]);
-    });
-    let p = *held.tire().params();
-    let r = held.output().contact.rl - held.output().belt_deflection[2];
-    let i_w = RigConfig::at_speed(speed_kmh).rim_inertia_kgm2 + held.tire().rim_share().i_polar;
-    modes_of(&jac, |c| ring_motion(c, &p, r, Some((n, i_w))))
+    let lin = Linearised::of(&held, rim_inertia);
+    modes_of(&lin.jac, |c| lin.motion(c))
+}
+
+/// The oscillatory modes of the tyre rolling on the rig, as channels of a run: modal
+/// filtering of the response with the left eigenvectors of the linearisation at the steady
+/// rolling state of the run's start (`W = U⁻¹`, so that y − y0 = Σ_k u_k·q_k with
+/// q_k = w_k·(y − y0) over every eigenpair). The channel of a mode, `mode.<name>`, is the
+/// mode's share of the belt velocity that names it (belt yaw rate for `yaw`, belt spin for
+/// the rotations, vertical belt velocity for `vertical`): 2·Re(u_ik·q_k) for the mode and
+/// its complex conjugate together. A mode the hub forces hide under a neighbour's peak
+/// (the heavily damped yaw mode next to camber, docs/validation/enveloping.md) keeps its
+/// own resonance in its coordinate.
+#[derive(Debug, Clone)]
+pub struct ModalFilter {
+    /// Tyre states and rim spin at the linearisation point.
+    y0: Vec<f64>,
+    channels: Vec<ModalChannel>,
+}
+
+#[derive(Debug, Clone)]
+struct ModalChannel {
+    mode: Mode,
+    channel: Channel,
+    /// Row k of U⁻¹.
+    left: Vec<c64>,
+    /// 2·u_ik: the mode pair's share of belt velocity i per unit q_k.
+    gain: c64,
+}
+
+/// Settling time on the flat road before the linearisation [s], at 0.5 ms steps: the
+/// slowest tyre transient (relaxation over σ at the rig speed, the axle bounce) has died.
+const SETTLE_S: f64 = 1.0;
+
+impl ModalFilter {
+    /// Linearise `tire` on the rig of `config` at its start: every schedule held at its
+    /// value at t = 0, settled for 1 s on the flat road, axle held where it settled.
+    pub fn at_start(tire: RigidRing, config: &RigConfig) -> Result<Self, TireError> {
+        let frozen = config.frozen_at(0.0);
+        let rim_inertia = frozen.rim_inertia_kgm2;
+        let mut rig = Rig::new(tire, frozen, EffectivePlane::level(0.0))?;
+        let h = 5e-4;
+        for _ in 0..(SETTLE_S / h).round() as usize {
+            rig.step(h);
+        }
+        let lin = Linearised::of(&rig, rim_inertia);
+        let evd = eigen(&lin.jac)?;
+        let left = evd.U().partial_piv_lu().inverse();
+        let mut channels: Vec<ModalChannel> = Vec::new();
+        for (mode, k, motion) in oscillatory(&evd, |c| lin.motion(c)) {
+            let (i, unit) = motion.carrier();
+            let repeats = channels.iter().filter(|c| c.mode.name == mode.name).count();
+            let name = match repeats {
+                0 => format!("mode.{}", mode.name),
+                r => format!("mode.{}_{}", mode.name, r + 1),
+            };
+            channels.push(ModalChannel {
+                mode,
+                channel: Channel::new(name, unit),
+                left: (0..lin.y0.len()).map(|j| left[(k, j)]).collect(),
+                gain: evd.U()[(i, k)] * c64::new(2.0, 0.0),
+            });
+        }
+        Ok(Self {
+            y0: lin.y0,
+            channels,
+        })
+    }
+
+    /// The modes, in the order of [`Self::channels`].
+    pub fn modes(&self) -> impl Iterator<Item = &Mode> {
+        self.channels.iter().map(|c| &c.mode)
+    }
+
+    /// One channel per mode, `mode.<name>` (a repeated name gets `_2`, `_3`, …).
+    pub fn channels(&self) -> impl Iterator<Item = Channel> + '_ {
+        self.channels.iter().map(|c| c.channel.clone())
+    }
+
+    /// Each mode's share of its belt velocity in the rig's packed state `y` (which starts
+    /// with the tyre states and the rim spin), into `out` (one value per channel).
+    pub fn sample(&self, y: &[f64], out: &mut [f64]) {
+        for (c, o) in self.channels.iter().zip(out.iter_mut()) {
+            let q: c64 = c
+                .left
+                .iter()
+                .zip(y.iter().zip(&self.y0))
+                .map(|(w, (y, y0))| w * c64::new(y - y0, 0.0))
+                .sum();
+            *o = (c.gain * q).re;
+        }
+    }
 }
 
 /// Modes of the belt alone: tyre off the road, rim held fixed in space but spinning at
@@ -252,6 +412,7 @@ pub fn held_rim_modes(tire: &RigidRing, omega_rim: f64) -> Result<Vec<Mode>, Tir
 mod tests {
     use super::*;
     use crate::RingParams;
+    use crate::rig::RigConfig;
     use crate::ring::RingOverrides;
     use ringtire_mf::MagicFormula;
 
@@ -303,6 +464,104 @@ mod tests {
             .find(|m| m.name == "yaw")
             .expect("a yaw mode");
         (yaw, p)
+    }
+
+    /// A free vibration in one mode shows in that mode's channel only: the tyre rolling at
+    /// 39 km/h (axle held at the height of 4000 N) is pushed along the real part of a
+    /// mode's eigenvector (small: the response stays linear) and left to ring on the flat
+    /// road. The mode's channel oscillates at the mode's damped frequency (zero crossings,
+    /// 1 %) and decays at its damping (log decrement over the record, 5 %); every other
+    /// channel stays below 1 % of it.
+    #[test]
+    fn modal_filter_isolates_a_free_vibration_mode() {
+        let tire = RigidRing::new(
+            MagicFormula::from_file(TIR.as_ref()).unwrap(),
+            &RingOverrides::default(),
+        )
+        .unwrap();
+        let config: RigConfig =
+            toml::from_str("speed_kmh = 39.0\naxle_height_m = 0.292748").unwrap();
+        let filter = ModalFilter::at_start(tire.clone(), &config).unwrap();
+        let names: Vec<String> = filter.channels().map(|c| c.name).collect();
+        for target in ["mode.yaw", "mode.camber", "mode.vertical"] {
+            // The state the filter linearised at, reached the same way.
+            let mut rig = Rig::new(
+                tire.clone(),
+                config.frozen_at(0.0),
+                EffectivePlane::level(0.0),
+            )
+            .unwrap();
+            for _ in 0..(SETTLE_S / 5e-4).round() as usize {
+                rig.step(5e-4);
+            }
+            assert_eq!(&rig.packed_state()[..filter.y0.len()], &filter.y0[..]);
+            let lin = Linearised::of(&rig, config.rim_inertia_kgm2);
+            let evd = eigen(&lin.jac).unwrap();
+            let modes = oscillatory(&evd, |c| lin.motion(c));
+            let (mode, k, _) = modes
+                .iter()
+                .find(|(m, _, _)| format!("mode.{}", m.name) == target)
+                .unwrap();
+            let u = evd.U();
+            let scale = (0..lin.y0.len())
+                .map(|i| u[(i, *k)].norm())
+                .fold(0.0, f64::max);
+            let mut y = rig.packed_state().to_vec();
+            for (i, yi) in y.iter_mut().enumerate().take(lin.y0.len()) {
+                *yi += 1e-4 * u[(i, *k)].re / scale;
+            }
+            rig.set_packed_state(&y);
+            let h = 1e-4;
+            let mut samples = vec![vec![0.0; names.len()]];
+            filter.sample(rig.packed_state(), &mut samples[0]);
+            for _ in 0..1000 {
+                rig.step(h);
+                let mut row = vec![0.0; names.len()];
+                filter.sample(rig.packed_state(), &mut row);
+                samples.push(row);
+            }
+            let j = names.iter().position(|n| n == target).unwrap();
+            println!("{target}: {mode:?}");
+            let own: Vec<f64> = samples.iter().map(|r| r[j]).collect();
+            let peak = own.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            for (i, name) in names.iter().enumerate().filter(|(i, _)| *i != j) {
+                let other = samples.iter().fold(0.0f64, |a, r| a.max(r[i].abs()));
+                println!("  {name}: {:.2e} of it", other / peak);
+                assert!(
+                    other < 0.01 * peak,
+                    "{target}: {name} {other:e} against {peak:e}"
+                );
+            }
+            // Upward zero crossings (interpolated) give the period; the envelope over
+            // whole periods gives the decay rate ζω_n = −Re λ.
+            let ups: Vec<f64> = own
+                .windows(2)
+                .enumerate()
+                .filter(|(_, w)| w[0] < 0.0 && w[1] >= 0.0)
+                .map(|(i, w)| h * (i as f64 + w[0] / (w[0] - w[1])))
+                .collect();
+            let periods = (ups.len() - 1) as f64;
+            let f = periods / (ups[ups.len() - 1] - ups[0]);
+            assert!(
+                (f / mode.frequency_hz - 1.0).abs() < 0.01,
+                "{target}: {f} Hz vs {mode:?}"
+            );
+            let amplitude = |t: f64| {
+                let i = (t / h) as usize;
+                let span = (1.0 / (f * h)) as usize;
+                own[i..i + span].iter().fold(0.0f64, |a, v| a.max(v.abs()))
+            };
+            let (t0, t1) = (ups[0], ups[ups.len() - 2]);
+            let rate = (amplitude(t0) / amplitude(t1)).ln() / (t1 - t0);
+            let omega_d = std::f64::consts::TAU * mode.frequency_hz;
+            let zeta = mode.damping_ratio;
+            let expected = zeta * omega_d / (1.0 - zeta * zeta).sqrt();
+            println!("  {f:.3} Hz, decay {rate:.2} 1/s against {expected:.2}");
+            assert!(
+                (rate / expected - 1.0).abs() < 0.05,
+                "{target}: decay {rate} vs {expected}"
+            );
+        }
     }
 
     /// ζ ≈ 0.15 of the rolling yaw mode (docs/validation/enveloping.md §3) is the sum of

@@ -9,7 +9,8 @@ mod vehicle;
 use ringtire_mf::MagicFormula;
 use ringtire_road::{AnyRoad, RoadConfig};
 use ringtire_tire::envelope::{EnvelopeError, EnvelopeParams, RoadContact};
-use ringtire_tire::{MfRelaxed, MfSteady, RigidRing, RingOverrides, Tire};
+use ringtire_tire::modes::ModalFilter;
+use ringtire_tire::{MfRelaxed, MfSteady, RigConfig, RigidRing, RingOverrides, Tire};
 
 use crate::error::SimError;
 use crate::pipeline::{RoadChoice, Setup};
@@ -28,11 +29,31 @@ pub fn build(scenario: &Scenario, road: RoadChoice) -> Result<Setup, SimError> {
     let mut warnings: Vec<String> = mf.warnings().iter().map(|w| format!("tire: {w}")).collect();
     let contact = road_contact(&mf, tire_section.enveloping)
         .map_err(|e| scenario.invalid("tire.tir", format!("enveloping parameters: {e}")))?;
+    if tire_section.modal_coordinates
+        && (tire_section.model != TireModel::RigidRing || scenario.scenario.kind != Kind::Rig)
+    {
+        return Err(scenario.invalid(
+            "tire.modal_coordinates",
+            "needs model = \"rigid_ring\" on kind = \"rig\"",
+        ));
+    }
     match tire_section.model {
-        TireModel::MfSteady => dispatch(scenario, MfSteady::new(mf), road, contact, &mut warnings),
-        TireModel::MfRelaxed => {
-            dispatch(scenario, MfRelaxed::new(mf), road, contact, &mut warnings)
-        }
+        TireModel::MfSteady => dispatch(
+            scenario,
+            MfSteady::new(mf),
+            road,
+            contact,
+            None,
+            &mut warnings,
+        ),
+        TireModel::MfRelaxed => dispatch(
+            scenario,
+            MfRelaxed::new(mf),
+            road,
+            contact,
+            None,
+            &mut warnings,
+        ),
         TireModel::RigidRing => {
             let overrides = match &tire_section.ring {
                 Some(p) => RingOverrides::from_file(&scenario.resolve(p))
@@ -41,22 +62,31 @@ pub fn build(scenario: &Scenario, road: RoadChoice) -> Result<Setup, SimError> {
             };
             let ring = RigidRing::new(mf, &overrides)
                 .map_err(|e| scenario.invalid("tire", e.to_string()))?;
-            dispatch(scenario, ring, road, contact, &mut warnings)
+            let modal = if tire_section.modal_coordinates {
+                let config: RigConfig = scenario.required_table("rig")?;
+                let filter = ModalFilter::at_start(ring.clone(), &config)
+                    .map_err(|e| scenario.invalid("tire.modal_coordinates", e.to_string()))?;
+                Some(filter)
+            } else {
+                None
+            };
+            dispatch(scenario, ring, road, contact, modal, &mut warnings)
         }
     }
 }
 
-/// Build the kind's experiment with tire model `T`.
+/// Build the kind's experiment with tire model `T` (and the rig's modal channels).
 fn dispatch<T: Tire + Clone + 'static>(
     scenario: &Scenario,
     tire: T,
     road: AnyRoad,
     contact: RoadContact,
+    modal: Option<ModalFilter>,
     warnings: &mut Vec<String>,
 ) -> Result<Setup, SimError> {
     let warnings = std::mem::take(warnings);
     match scenario.scenario.kind {
-        Kind::Rig => rig::build(scenario, tire, road, contact, warnings),
+        Kind::Rig => rig::build(scenario, tire, road, contact, modal, warnings),
         Kind::Vehicle => vehicle::build(scenario, tire, road, contact, warnings),
     }
 }

@@ -5,6 +5,7 @@
 use ringtire_core::{Channel, OdeState};
 use ringtire_road::AnyRoad;
 use ringtire_tire::envelope::{RoadContact, WheelPose};
+use ringtire_tire::modes::ModalFilter;
 use ringtire_tire::{EffectivePlane, Rig, RigConfig, Tire};
 use serde_json::json;
 
@@ -27,6 +28,8 @@ struct RigExperiment<T: Tire> {
     rig: Rig<T>,
     road: AnyRoad,
     contact: RoadContact,
+    /// The rolling tire's modal coordinates (`[tire] modal_coordinates`), recorded last.
+    modal: Option<ModalFilter>,
     state_names: Vec<String>,
     warnings: Vec<String>,
 }
@@ -49,6 +52,7 @@ impl<T: Tire> Experiment for RigExperiment<T> {
             Channel::new("road.beta_y", "rad"),
             Channel::new("road.beta_x", "rad"),
         ]);
+        c.extend(self.modal.iter().flat_map(|m| m.channels()));
         c
     }
 
@@ -62,6 +66,8 @@ impl<T: Tire> Experiment for RigExperiment<T> {
     }
 
     fn sample(&mut self, out: &mut [f64]) {
+        let modal = self.modal.as_ref().map_or(0, |m| m.modes().count());
+        let (out, modes) = out.split_at_mut(out.len() - modal);
         let n = out.len() - 3;
         self.rig.sample(&mut out[..n]);
         let plane = self.rig.plane();
@@ -71,6 +77,9 @@ impl<T: Tire> Experiment for RigExperiment<T> {
         // βy rises forward (−n_x/n_z), βx rises to the left (−n_y/n_z).
         out[n + 1] = (-nz.x / nz.z).atan();
         out[n + 2] = (-nz.y / nz.z).atan();
+        if let Some(m) = &self.modal {
+            m.sample(self.rig.packed_state(), modes);
+        }
     }
 
     fn non_finite_state(&self) -> Option<String> {
@@ -95,12 +104,14 @@ impl<T: Tire> Experiment for RigExperiment<T> {
     }
 }
 
-/// Build the rig experiment of `scenario` with `tire` on `road`.
+/// Build the rig experiment of `scenario` with `tire` on `road`, recording `modal`'s
+/// channels if given.
 pub fn build<T: Tire + 'static>(
     scenario: &Scenario,
     tire: T,
     road: AnyRoad,
     contact: RoadContact,
+    modal: Option<ModalFilter>,
     warnings: Vec<String>,
 ) -> Result<Setup, SimError> {
     let config: RigConfig = scenario.required_table("rig")?;
@@ -115,6 +126,7 @@ pub fn build<T: Tire + 'static>(
         rig,
         road,
         contact,
+        modal,
         state_names,
         warnings,
     };

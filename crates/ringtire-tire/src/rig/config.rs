@@ -23,48 +23,74 @@ impl Default for Schedule {
     }
 }
 
+/// A schedule over an interval that none of its rows cuts: a linear function of time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Piece {
+    /// Time the value refers to [s].
+    t0: f64,
+    /// Value at `t0`.
+    v0: f64,
+    /// Rate of change [unit/s] (0 on constants, steps and outside the table).
+    pub rate: f64,
+}
+
+impl Piece {
+    /// The value at time `t` [s].
+    pub fn at(&self, t: f64) -> f64 {
+        self.v0 + self.rate * (t - self.t0)
+    }
+}
+
 impl Schedule {
     /// The value at time `t` [s].
     pub fn at(&self, t: f64) -> f64 {
+        self.piece(t).at(t)
+    }
+
+    /// Rate of change at `t` [unit/s] (0 on constants, steps and outside the table).
+    pub fn rate(&self, t: f64) -> f64 {
+        self.piece(t).rate
+    }
+
+    /// The linear piece that holds from `t` on: the segment from the last row with time
+    /// ≤ `t` (on a step, two rows at one time, the later value wins), held beyond the
+    /// table's ends.
+    pub(crate) fn piece(&self, t: f64) -> Piece {
+        let hold = |v: f64| Piece {
+            t0: t,
+            v0: v,
+            rate: 0.0,
+        };
         match self {
-            Schedule::Constant(v) => *v,
+            Schedule::Constant(v) => hold(*v),
             Schedule::Table(rows) => {
                 let (first, last) = (rows[0], rows[rows.len() - 1]);
-                if t <= first[0] {
-                    return first[1];
+                if t < first[0] {
+                    return hold(first[1]);
                 }
                 if t >= last[0] {
-                    return last[1];
+                    return hold(last[1]);
                 }
-                // Last row with time ≤ t; on a step (equal times) the later value wins.
                 let i = rows.partition_point(|r| r[0] <= t) - 1;
                 let (a, b) = (rows[i], rows[i + 1]);
-                let span = b[0] - a[0];
-                if span <= 0.0 {
-                    b[1]
-                } else {
-                    a[1] + (b[1] - a[1]) * (t - a[0]) / span
+                // b[0] > t ≥ a[0]: the segment has a positive span.
+                Piece {
+                    t0: a[0],
+                    v0: a[1],
+                    rate: (b[1] - a[1]) / (b[0] - a[0]),
                 }
             }
         }
     }
 
-    /// Rate of change at `t` [unit/s] (0 on constants, steps and outside the table).
-    pub fn rate(&self, t: f64) -> f64 {
+    /// The earliest row time strictly between `a` and `b` [s], where the value or its
+    /// rate may jump.
+    pub(crate) fn breakpoint_in(&self, a: f64, b: f64) -> Option<f64> {
         match self {
-            Schedule::Constant(_) => 0.0,
+            Schedule::Constant(_) => None,
             Schedule::Table(rows) => {
-                if t <= rows[0][0] || t >= rows[rows.len() - 1][0] {
-                    return 0.0;
-                }
-                let i = rows.partition_point(|r| r[0] <= t) - 1;
-                let (a, b) = (rows[i], rows[i + 1]);
-                let span = b[0] - a[0];
-                if span <= 0.0 {
-                    0.0
-                } else {
-                    (b[1] - a[1]) / span
-                }
+                let i = rows.partition_point(|r| r[0] <= a);
+                rows.get(i).map(|r| r[0]).filter(|&t| t < b)
             }
         }
     }
@@ -226,6 +252,22 @@ impl RigConfig {
         }
     }
 
+    /// The same rig with every schedule held at its value at time `t` [s].
+    pub fn frozen_at(&self, t: f64) -> Self {
+        let hold = |s: &Schedule| Schedule::Constant(s.at(t));
+        Self {
+            speed_kmh: hold(&self.speed_kmh),
+            fz_n: self.fz_n.as_ref().map(hold),
+            axle_height_m: self.axle_height_m.as_ref().map(hold),
+            slip_angle_deg: hold(&self.slip_angle_deg),
+            camber_deg: hold(&self.camber_deg),
+            brake_torque_nm: hold(&self.brake_torque_nm),
+            drive_torque_nm: hold(&self.drive_torque_nm),
+            wheel_speed_rpm: self.wheel_speed_rpm.as_ref().map(hold),
+            ..self.clone()
+        }
+    }
+
     /// Check the table: exactly one vertical support, finite values, spin and surface
     /// keys consistent. Errors name the key and what was expected.
     pub fn validate(&self) -> Result<AxleSupport, TireError> {
@@ -333,6 +375,12 @@ mod tests {
         assert_eq!(s.at(1.0), 5.0);
         assert_eq!(s.at(3.0), 5.0);
         assert_eq!(s.rate(0.5), 2.0);
+        // The piece that holds after the step at 1 s, and the rows inside an interval.
+        assert_eq!(s.piece(1.0).at(1.5), 5.0);
+        assert_eq!(s.piece(0.5).at(1.0), 2.0);
+        assert_eq!(s.breakpoint_in(0.5, 1.5), Some(1.0));
+        assert_eq!(s.breakpoint_in(1.0, 1.5), None);
+        assert_eq!(s.breakpoint_in(0.5, 1.0), None);
     }
 
     #[test]
