@@ -1,28 +1,49 @@
 //! Prints `ringtire_mf::bench::mf_evals_per_s()`: `cargo run --release -p ringtire-mf --example speed`.
-//! With an argument N, instead runs exactly N evaluations (for instruction counting).
+//! With an argument N, instead runs exactly N evaluations (for instruction counting); with
+//! `chained`, prints the time per `forces_with_trail` call when each input depends on the
+//! previous output (as in the rigid ring's RK4 stages).
 use std::hint::black_box;
 
+use ringtire_core::Stopwatch;
 use ringtire_mf::{MagicFormula, MfInput};
 
 fn main() {
-    match std::env::args()
-        .nth(1)
-        .and_then(|n| n.parse::<usize>().ok())
-    {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/tir/MagicFormula62_Paramerters.tir"
+    );
+    let input = |i: usize| {
+        let f = (i % 1000) as f64 / 1000.0;
+        MfInput::new(1000.0 + 7000.0 * f, 16.7)
+            .with_slip(0.3 - 0.6 * f, 0.1 - 0.2 * f)
+            .with_camber(0.05 * f)
+    };
+    match std::env::args().nth(1).as_deref() {
         None => println!("mf_evals_per_s {:.0}", ringtire_mf::bench::mf_evals_per_s()),
-        Some(n) => {
-            let path = concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../data/tir/MagicFormula62_Paramerters.tir"
+        Some("chained") => {
+            let tyre = MagicFormula::from_file(path.as_ref()).unwrap();
+            let clock = Stopwatch::start();
+            let (mut n, mut carry) = (0u64, 0.0);
+            while clock.wall() < 1.5 {
+                for i in 0..1000 {
+                    // carry is 0, but the next input waits for this output.
+                    let x = input(i).with_slip(input(i).kappa + carry, input(i).alpha + carry);
+                    let (f, t) = tyre.forces_with_trail(&x, x.alpha * 0.9 + carry);
+                    carry = (f.fx + f.fy + f.mz + f.mx + f.my + t.t + t.mzr) * 0.0;
+                }
+                n += 1000;
+            }
+            println!(
+                "chained_forces_with_trail_us {:.4}",
+                1e6 * clock.spent() / n as f64
             );
+        }
+        Some(arg) => {
+            let n: usize = arg.parse().expect("a number of evaluations or `chained`");
             let tyre = MagicFormula::from_file(path.as_ref()).unwrap();
             let mut sink = 0.0;
             for i in 0..n {
-                let f = (i % 1000) as f64 / 1000.0;
-                let input = MfInput::new(1000.0 + 7000.0 * f, 16.7)
-                    .with_slip(0.3 - 0.6 * f, 0.1 - 0.2 * f)
-                    .with_camber(0.05 * f);
-                let r = tyre.forces(black_box(&input));
+                let r = tyre.forces(black_box(&input(i)));
                 sink += r.fx + r.fy + r.mz + r.mx + r.my;
             }
             println!("{sink}");

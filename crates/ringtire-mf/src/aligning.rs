@@ -7,8 +7,7 @@
 
 use std::f64::consts::{FRAC_2_PI, PI};
 
-use crate::common::{Common, Curve, EPS, Zeta, sign, sign_nz};
-use crate::lanes;
+use crate::common::{Common, Curve, Zeta, sign};
 use crate::lateral::PureFy;
 use crate::params::{Coefficients, MfVersion};
 
@@ -32,8 +31,8 @@ pub(crate) struct MzInputs {
     pub SVyk: f64,
 }
 
-/// Mz's coefficients that do not depend on the slip angle, from the pure lateral slip; the
-/// evaluation takes them through the trail slip's stages at one or two slip angles.
+/// The trail's coefficients, which do not depend on the slip angle; the evaluation takes
+/// them through the trail slip's stages at one or two slip angles.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Aligning {
     Dt: f64,
@@ -43,18 +42,24 @@ pub(crate) struct Aligning {
     Et0: f64,
     Et_a: f64,
     SHt: f64,
-    SHf: f64,
-    /// (Kxκ/Kyα')²·κ² of the equivalent slip angles [B2010 (A54), (A55)].
-    rk: f64,
+}
+
+/// The slip angles of the trail and the residual moment at one slip angle, and the κ term
+/// of their equivalents [B2010 (A54), (A55)].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Slips {
+    /// αr, αt [P2012 (4.E37), (4.E34)] [rad].
+    pub alpha_r: f64,
+    pub alpha_t: f64,
+    /// (Kxκ/Kyα')²·κ².
+    pub rk: f64,
 }
 
 impl Aligning {
-    pub fn new(c: &Coefficients, k: &Common, fy: &PureFy, Kxk: f64, fz_m: f64, z: &Zeta) -> Self {
+    pub fn new(c: &Coefficients, k: &Common, fz_m: f64, z: &Zeta) -> Self {
         let a = &c.aligning;
         let (dfz, dpi, g, gs) = (k.dfz, k.dpi, k.gamma, k.gamma_s);
         let SHt = a.qhz1 + a.qhz2 * dfz + (a.qhz3 + a.qhz4 * dfz) * gs; // (4.E35)
-        let Kya_p = fy.Kya + EPS * sign_nz(fy.Kya); // (4.E39)
-        let SHf = fy.SHy + fy.SVy / Kya_p; // (4.E38)
         let Dt = (a.qdz1 + a.qdz2 * dfz)
             * (1.0 - a.ppz1 * dpi)
             * (1.0 + a.qdz3 * g + a.qdz4 * g * g)
@@ -64,7 +69,6 @@ impl Aligning {
         let Bt = (a.qbz1 + a.qbz2 * dfz + a.qbz3 * dfz * dfz)
             * (1.0 + a.qbz4 * g + a.qbz5 * g.abs())
             * k.f.lky_lmuy; // (A58)
-        let ratio = Kxk / Kya_p;
         Aligning {
             Dt,
             Bt,
@@ -72,22 +76,31 @@ impl Aligning {
             Et0: a.qez1 + a.qez2 * dfz + a.qez3 * dfz * dfz,
             Et_a: (a.qez4 + a.qez5 * gs) * FRAC_2_PI,
             SHt,
-            SHf,
-            rk: ratio * ratio * k.kappa * k.kappa,
         }
     }
 
-    /// At the slip angle of `ka`: the equivalent residual-moment slip angle αr,eq and the
-    /// trail's cosine curve at αt,eq [B2010 (A54), (A55)], [P2012 (4.E34), (4.E37), (4.E44),
-    /// (4.E73)].
-    pub fn equivalent(&self, ka: &Common) -> (f64, Curve) {
-        let alpha_r = ka.alpha_s + self.SHf; // (4.E37)
-        let alpha_t = ka.alpha_s + self.SHt; // (4.E34)
-        let eq_arg = |tan: f64| (tan * tan + self.rk).sqrt();
-        let tn = lanes::tan([alpha_r, alpha_t]);
-        let a = lanes::atan([eq_arg(tn[0]), eq_arg(tn[1]), self.Bt * self.Ct * alpha_t]);
-        let (alpha_r_eq, alpha_t_eq) = (a[0] * sign(alpha_r), a[1] * sign(alpha_t)); // (A54), (A55)
-        let mut Et = self.Et0 * (1.0 + self.Et_a * a[2]); // (4.E44)
+    /// The argument Bt·Ct·αt of Et's arc tangent at the slip angle of `ka` [P2012 (4.E44)].
+    pub fn et_arg(&self, ka: &Common) -> f64 {
+        self.Bt * self.Ct * (ka.alpha_s + self.SHt) // (4.E34)
+    }
+
+    /// The slip angles at `ka` from the pure lateral slip `fy` and Kxκ.
+    pub fn slips(&self, ka: &Common, fy: &PureFy, Kxk: f64) -> Slips {
+        let SHf = fy.SHy + fy.SVy * fy.inv_Kya_p; // (4.E38)
+        let ratio = Kxk * fy.inv_Kya_p;
+        Slips {
+            alpha_r: ka.alpha_s + SHf,      // (4.E37)
+            alpha_t: ka.alpha_s + self.SHt, // (4.E34)
+            rk: ratio * ratio * ka.kappa * ka.kappa,
+        }
+    }
+
+    /// The equivalent residual-moment slip angle αr,eq and the trail's cosine curve at αt,eq
+    /// [B2010 (A54), (A55)], [P2012 (4.E44), (4.E73)], given `eq` = atan(√(tan² α + rk)) of
+    /// the two slips and `atan_et` = atan([`Self::et_arg`]), at the slip angle of `ka`.
+    pub fn equivalent(&self, ka: &Common, sl: &Slips, eq: [f64; 2], atan_et: f64) -> (f64, Curve) {
+        let (alpha_r_eq, alpha_t_eq) = (eq[0] * sign(sl.alpha_r), eq[1] * sign(sl.alpha_t)); // (A54), (A55)
+        let mut Et = self.Et0 * (1.0 + self.Et_a * atan_et); // (4.E44)
         if ka.limits && Et > 1.0 {
             Et = 1.0;
         }

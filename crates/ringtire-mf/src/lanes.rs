@@ -102,20 +102,27 @@ fn estrin6(c: &[f64; 6], u: V) -> V {
     (a0 + a1 * u2) + a2 * u4
 }
 
-/// Arc tangent [rad], in [−π/2, π/2].
+/// Arc tangent of a ratio, atan(p/q) [rad] in [0, π/2], for p ≥ 0, q ≥ 0 (not both 0).
 #[inline(always)]
-fn atan_v(x: V) -> V {
-    let a = x.abs();
-    let (big, mid) = (a.simd_gt(splat(TAN_3PI_8)), a.simd_gt(splat(TAN_PI_8)));
-    // One division for the three ranges: t = −1/a, (a − 1)/(a + 1) or a.
-    let num = big.select(splat(-1.0), mid.select(a - splat(1.0), a));
-    let den = big.select(a, mid.select(a + splat(1.0), splat(1.0)));
+fn atan_ratio(p: V, q: V) -> V {
+    let (big, mid) = (
+        p.simd_gt(splat(TAN_3PI_8) * q),
+        p.simd_gt(splat(TAN_PI_8) * q),
+    );
+    // One division for the three ranges of a = p/q: t = −1/a, (a − 1)/(a + 1) or a.
+    let num = big.select(-q, mid.select(p - q, p));
+    let den = big.select(p, mid.select(p + q, q));
     let t = num / den;
     let hi = big.select(splat(FRAC_PI_2), mid.select(splat(FRAC_PI_4), splat(0.0)));
     let lo = big.select(splat(PIO2_LO), mid.select(splat(PIO4_LO), splat(0.0)));
     let u = t * t;
-    let r = hi + (lo + (t + t * u * estrin11(&ATAN_P, u)));
-    r.copysign(x)
+    hi + (lo + (t + t * u * estrin11(&ATAN_P, u)))
+}
+
+/// Arc tangent [rad], in [−π/2, π/2].
+#[inline(always)]
+fn atan_v(x: V) -> V {
+    atan_ratio(x.abs(), splat(1.0)).copysign(x)
 }
 
 /// x = kπ/2 + r, |r| ≤ π/4 (about), for |x| ≤ [`REDUCE_MAX`]: (r, k mod 4).
@@ -152,13 +159,20 @@ fn harmonic_v(x: V, q: u64x4) -> V {
     V::from_bits(v.to_bits() ^ ((k >> 1) << 63))
 }
 
-/// tan x.
+/// tan x as a ratio n/d (d ≠ 0 where n ≠ 0).
 #[inline(always)]
-fn tan_v(x: V) -> V {
+fn tan_ratio(x: V) -> (V, V) {
     let (r, k) = reduce(x);
     let (s, c) = kernels(r);
     let odd = odd(k);
-    odd.select(-c, s) / odd.select(s, c)
+    (odd.select(-c, s), odd.select(s, c))
+}
+
+/// atan(√(tan² x + r)) for r ≥ 0: atan(√(n² + r d²)/|d|) with tan x = n/d, one division.
+#[inline(always)]
+fn atan_hypot_tan_v(x: V, r: V) -> V {
+    let (n, d) = tan_ratio(x);
+    atan_ratio((n * n + r * (d * d)).sqrt(), d.abs())
 }
 
 /// Lanes `i..i + W` of `a` as a vector (padded with zeros).
@@ -194,11 +208,11 @@ fn outside(x: f64) -> bool {
     x.is_nan() || x.abs() > REDUCE_MAX
 }
 
-/// Lanes outside the reduced range redone by `f64`'s own `f`.
+/// Lanes outside the reduced range redone by `f64`: `f(i)` is lane i's value.
 #[inline(always)]
-fn fix_wide<const N: usize>(x: &[f64; N], y: &mut [f64; N], f: fn(f64, u64) -> f64, q: &[u64; N]) {
+fn fix_wide<const N: usize>(x: &[f64; N], y: &mut [f64; N], f: impl Fn(usize) -> f64) {
     if x.iter().any(|&v| outside(v)) {
-        redo_wide(x, y, f, q);
+        redo_wide(x, y, f);
     }
 }
 
@@ -206,10 +220,10 @@ fn fix_wide<const N: usize>(x: &[f64; N], y: &mut [f64; N], f: fn(f64, u64) -> f
 /// for every lane in advance.
 #[cold]
 #[inline(never)]
-fn redo_wide<const N: usize>(x: &[f64; N], y: &mut [f64; N], f: fn(f64, u64) -> f64, q: &[u64; N]) {
+fn redo_wide<const N: usize>(x: &[f64; N], y: &mut [f64; N], f: impl Fn(usize) -> f64) {
     for i in 0..N {
         if outside(x[i]) {
-            y[i] = f(x[i], q[i]);
+            y[i] = f(i);
         }
     }
 }
@@ -224,20 +238,22 @@ pub(crate) fn atan<const N: usize>(x: [f64; N]) -> [f64; N] {
 #[inline(always)]
 pub(crate) fn harmonic<const N: usize>(x: [f64; N], q: [u64; N]) -> [f64; N] {
     let mut y = by_vectors(x, |v, i| harmonic_v(v, u64x4::new(vector(&q, i))));
-    fix_wide(
-        &x,
-        &mut y,
-        |v, q| if q & 1 == 0 { v.sin() } else { v.cos() },
-        &q,
-    );
+    fix_wide(&x, &mut y, |i| {
+        if q[i] & 1 == 0 {
+            x[i].sin()
+        } else {
+            x[i].cos()
+        }
+    });
     y
 }
 
-/// tan of every lane.
+/// atan(√(tan² xᵢ + rᵢ)) of every lane, rᵢ ≥ 0: the magnitude of an equivalent slip angle
+/// [B2010 (A54), (A55)] with one division where tan and atan took one each.
 #[inline(always)]
-pub(crate) fn tan<const N: usize>(x: [f64; N]) -> [f64; N] {
-    let mut y = by_vectors(x, |v, _| tan_v(v));
-    fix_wide(&x, &mut y, |v, _| v.tan(), &[0; N]);
+pub(crate) fn atan_hypot_tan<const N: usize>(x: [f64; N], r: [f64; N]) -> [f64; N] {
+    let mut y = by_vectors(x, |v, i| atan_hypot_tan_v(v, V::new(vector(&r, i))));
+    fix_wide(&x, &mut y, |i| (x[i].tan().powi(2) + r[i]).sqrt().atan());
     y
 }
 
@@ -251,10 +267,14 @@ pub(crate) fn curves<const N: usize>(
     e: [f64; N],
     q: [u64; N],
 ) -> [f64; N] {
-    let theta = by_vectors(bx, |b, i| {
-        let e = V::new(vector(&e, i));
-        V::new(vector(&c, i)) * atan_v(b - e * (b - atan_v(b)))
-    });
+    let theta = by_vectors(
+        bx,
+        #[inline(always)]
+        |b, i| {
+            let e = V::new(vector(&e, i));
+            V::new(vector(&c, i)) * atan_v(b - e * (b - atan_v(b)))
+        },
+    );
     harmonic(theta, q)
 }
 
@@ -289,7 +309,7 @@ mod tests {
     }
 
     /// Applies a lane function to a grid, four lanes at a time.
-    fn on_grid(xs: &[f64], f: fn([f64; 4]) -> [f64; 4]) -> Vec<f64> {
+    fn on_grid(xs: &[f64], f: impl Fn([f64; 4]) -> [f64; 4]) -> Vec<f64> {
         xs.chunks(4)
             .flat_map(|c| {
                 let mut lanes = [0.0; 4];
@@ -329,25 +349,34 @@ mod tests {
     }
 
     #[test]
-    fn sin_cos_tan_match_std() {
+    fn sin_cos_match_std() {
         check("sin", |x| harmonic(x, [0; 4]), f64::sin);
         check("cos", |x| harmonic(x, [1; 4]), f64::cos);
-        // tan: relative 2 ulp away from its poles.
-        let xs: Vec<f64> = grid().into_iter().filter(|x| x.abs() <= 20.0).collect();
-        for (x, a) in xs.iter().zip(on_grid(&xs, tan)) {
-            let b = x.tan();
-            assert!(
-                (a - b).abs() <= 1e-300 + 4.5e-16 * b.abs(),
-                "tan({x:e}) = {a:e}, not {b:e}"
-            );
-        }
         let wide = [f64::NAN, f64::INFINITY, 1e6, -3e7];
-        let (s, c, t) = (harmonic(wide, [0; 4]), harmonic(wide, [1; 4]), tan(wide));
-        assert!(s[0].is_nan() && s[1].is_nan() && c[1].is_nan() && t[0].is_nan());
-        assert_eq!(
-            (s[2], c[3], t[2]),
-            (1e6f64.sin(), (-3e7f64).cos(), 1e6f64.tan())
-        );
+        let (s, c) = (harmonic(wide, [0; 4]), harmonic(wide, [1; 4]));
+        assert!(s[0].is_nan() && s[1].is_nan() && c[1].is_nan());
+        assert_eq!((s[2], c[3]), (1e6f64.sin(), (-3e7f64).cos()));
+    }
+
+    /// atan(√(tan² x + r)) against its composition in f64 (which rounds tan², the sum and
+    /// the root on their own): 2 ulp of the value plus 1 ulp of x (near tan's zeros the value
+    /// is x − kπ, which the composition loses to tan's rounding), π/2 at tan's poles.
+    #[test]
+    fn atan_hypot_tan_matches_std() {
+        let xs: Vec<f64> = grid().into_iter().filter(|x| x.abs() <= 20.0).collect();
+        for r in [0.0, 1e-12, 1e-4, 0.3, 7.0, 1e20] {
+            for (x, a) in xs.iter().zip(on_grid(&xs, |x| atan_hypot_tan(x, [r; 4]))) {
+                let b = (x.tan().powi(2) + r).sqrt().atan();
+                assert!(
+                    (a - b).abs() <= 1e-300 + 4.5e-16 * b + 2.3e-16 * x.abs(),
+                    "atan(√(tan²({x:e}) + {r:e})) = {a:e}, not {b:e}"
+                );
+            }
+        }
+        let wide = atan_hypot_tan([f64::NAN, 1e6, FRAC_PI_2, 0.0], [0.0, 0.5, 0.0, 0.0]);
+        assert!(wide[0].is_nan());
+        assert_eq!(wide[1], (1e6f64.tan().powi(2) + 0.5).sqrt().atan());
+        assert!((wide[2] - FRAC_PI_2).abs() < 1e-15 && wide[3] == 0.0);
     }
 
     /// No kinks: the central-difference slope matches the analytic derivative through the

@@ -12,7 +12,8 @@ pub(crate) struct PureFy {
     pub curve: Curve,
     pub Dy: f64,
     pub muy: f64,
-    pub Kya: f64,
+    /// 1/Kyα' with Kyα' = Kyα + ε·sgn Kyα [P2012 (4.E39)].
+    pub inv_Kya_p: f64,
     pub SHy: f64,
     pub SVy: f64,
     pub By: f64,
@@ -49,52 +50,75 @@ pub(crate) fn kya(c: &Coefficients, k: &Common, z3: f64, gamma_s: f64) -> f64 {
     kya_with(c, k, z3, gamma_s, angle.sin())
 }
 
+/// The factors of Fy0 that do not depend on the inclination, shared by Fy0 at γ* and at 0.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PureBase {
+    /// SVyγ/γ* [P2012 (4.E28)], Kyγ0 [P2012 (4.E30)], SVy at γ = 0 [P2012 (4.E29)].
+    svyg: f64,
+    Kyg0: f64,
+    SVy0: f64,
+    /// The load and pressure factors of SHy [P2012 (4.E27)], μy [P2012 (4.E23)] and Ey
+    /// [P2012 (4.E24)].
+    SHy0: f64,
+    muy0: f64,
+    Ey0: f64,
+}
+
+impl PureBase {
+    pub fn new(c: &Coefficients, k: &Common, z: &Zeta) -> Self {
+        let (y, s) = (&c.lateral, &c.scaling);
+        let (dfz, dpi, fz) = (k.dfz, k.dpi, k.fz);
+        PureBase {
+            svyg: fz * (y.pvy3 + y.pvy4 * dfz) * s.lkyc * k.f.lmuy_p * z.z2, // (4.E28)
+            Kyg0: fz * (y.pky6 + y.pky7 * dfz) * (1.0 + y.ppy5 * dpi) * s.lkyc, // (4.E30)
+            SVy0: fz * (y.pvy1 + y.pvy2 * dfz) * s.lvy * k.f.lmuy_p * z.z2,  // (4.E29)
+            SHy0: (y.phy1 + y.phy2 * dfz) * s.lhy,                           // (4.E27)
+            muy0: (y.pdy1 + y.pdy2 * dfz) * (1.0 + y.ppy3 * dpi + y.ppy4 * dpi * dpi) * k.f.lmuy_s, // (4.E23)
+            Ey0: (y.pey1 + y.pey2 * dfz) * s.ley, // (4.E24)
+        }
+    }
+}
+
 /// The coefficients of Fy0 at inclination `gamma_s` (γ*) with its cornering stiffness
 /// `Kya` [P2012 (4.E20)–(4.E30)]; `Kya0` (at γ = 0) enters with turn slip, which `z` carries.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn pure(
     c: &Coefficients,
     version: MfVersion,
     k: &Common,
     z: &Zeta,
+    b: &PureBase,
     gamma_s: f64,
     Kya: f64,
     Kya0: f64,
 ) -> PureFy {
     let (y, s) = (&c.lateral, &c.scaling);
-    let (dfz, dpi, fz) = (k.dfz, k.dpi, k.fz);
-    let SVyg = fz * (y.pvy3 + y.pvy4 * dfz) * gamma_s * s.lkyc * k.f.lmuy_p * z.z2; // (4.E28)
-    let signKya = sign_nz(Kya);
+    let fz = k.fz;
+    let SVyg = b.svyg * gamma_s; // (4.E28)
+    let inv_Kya_p = 1.0 / (Kya + EPS * sign_nz(Kya)); // (4.E39)
     let mut SHy = if version == MfVersion::Mf52 {
         // MF-Tyre 5.2 manual (via MFeval); the turn-slip shift is not part of MF 5.2.
-        (y.phy1 + y.phy2 * dfz) * s.lhy + y.phy3 * gamma_s * s.lkyc
+        b.SHy0 + y.phy3 * gamma_s * s.lkyc
     } else {
-        let Kyg0 = fz * (y.pky6 + y.pky7 * dfz) * (1.0 + y.ppy5 * dpi) * s.lkyc; // (4.E30)
         let (zeta0, zeta4) = if z.on {
-            turn_slip_shift(c, k, z, Kyg0, SVyg, Kya, Kya0)
+            turn_slip_shift(c, k, z, b.Kyg0, SVyg, Kya, Kya0)
         } else {
             (1.0, 1.0)
         };
-        (y.phy1 + y.phy2 * dfz) * s.lhy
-            + (Kyg0 * gamma_s - SVyg) / (Kya + EPS * signKya) * zeta0
-            + zeta4
-            - 1.0 // (4.E27)
+        b.SHy0 + (b.Kyg0 * gamma_s - SVyg) * inv_Kya_p * zeta0 + zeta4 - 1.0 // (4.E27)
     };
-    let mut SVy = fz * (y.pvy1 + y.pvy2 * dfz) * s.lvy * k.f.lmuy_p * z.z2 + SVyg; // (4.E29)
+    let mut SVy = b.SVy0 + SVyg; // (4.E29)
     if k.low_speed {
         SVy *= k.smooth;
         SHy *= k.smooth;
     }
     let alpha_y = k.alpha_s + SHy; // (4.E20)
     let Cy = k.f.cy; // (4.E21)
-    let mut muy = (y.pdy1 + y.pdy2 * dfz)
-        * (1.0 + y.ppy3 * dpi + y.ppy4 * dpi * dpi)
-        * (1.0 - y.pdy3 * gamma_s * gamma_s)
-        * k.f.lmuy_s; // (4.E23)
+    let mut muy = b.muy0 * (1.0 - y.pdy3 * gamma_s * gamma_s); // (4.E23)
     let Dy = muy * fz * z.z2; // (4.E22)
-    let mut Ey = (y.pey1 + y.pey2 * dfz)
-        * (1.0 + y.pey5 * gamma_s * gamma_s - (y.pey3 + y.pey4 * gamma_s) * sign_nz(alpha_y))
-        * s.ley; // (4.E24)
+    let mut Ey =
+        b.Ey0 * (1.0 + y.pey5 * gamma_s * gamma_s - (y.pey3 + y.pey4 * gamma_s) * sign_nz(alpha_y)); // (4.E24)
     if k.limits && Ey > 1.0 {
         Ey = 1.0;
     }
@@ -106,7 +130,7 @@ pub(crate) fn pure(
         curve: Curve::force(By, Cy, Ey, alpha_y),
         Dy,
         muy,
-        Kya,
+        inv_Kya_p,
         SHy,
         SVy,
         By,

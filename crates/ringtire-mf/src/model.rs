@@ -332,8 +332,10 @@ impl MagicFormula {
             s.fz
         };
         let ov = Overturning::new(c, &self.scaled, s.fz);
+        let al = Aligning::new(c, &k, fz_m, &z);
 
-        // Stage 1: the slopes Kyα (at γ* and 0), SVyκ's shape and Mx's load terms.
+        // Stage 1: the slopes Kyα (at γ* and 0), SVyκ's shape, Mx's load terms and Et's
+        // arc tangent.
         let y = &c.lateral;
         let a1 = lanes::atan([
             lateral::kya_arg(c, &k, k.gamma_s),
@@ -341,6 +343,7 @@ impl MagicFormula {
             lateral::sv_yk_arg(c, &k),
             ov.atan_args[0],
             ov.atan_args[1],
+            al.et_arg(&k),
         ]);
         let h1 = lanes::harmonic(
             [
@@ -354,13 +357,20 @@ impl MagicFormula {
         let Kya = lateral::kya_with(c, &k, z.z3, k.gamma_s, h1[0]);
         let Kya0 = lateral::kya_with(c, &k, z.z3, 0.0, h1[1]);
         let fx0 = longitudinal::pure(c, &k, &z);
-        let fy0 = lateral::pure(c, version, &k, &z, k.gamma_s, Kya, Kya0);
-        let fy0_g0 = lateral::pure(c, version, &k, &z, 0.0, Kya0, Kya0);
+        let base = lateral::PureBase::new(c, &k, &z);
+        let fy0 = lateral::pure(c, version, &k, &z, &base, k.gamma_s, Kya, Kya0);
+        let fy0_g0 = lateral::pure(c, version, &k, &z, &base, 0.0, Kya0, Kya0);
 
         // Stage 2: the equivalent slip angles of the trail and residual moment.
-        let al = Aligning::new(c, &k, &fy0, fx0.Kxk, fz_m, &z);
-        let (alpha_r_eq, trail_curve) = al.equivalent(&k);
-        let second = kt.map(|kt| (kt, al.equivalent(&kt)));
+        let sl = al.slips(&k, &fy0, fx0.Kxk);
+        let eq = lanes::atan_hypot_tan([sl.alpha_r, sl.alpha_t], [sl.rk, sl.rk]);
+        let (alpha_r_eq, trail_curve) = al.equivalent(&k, &sl, eq, a1[5]);
+        let second = kt.map(|kt| {
+            let sl = al.slips(&kt, &fy0, fx0.Kxk);
+            let eq = lanes::atan_hypot_tan([sl.alpha_r, sl.alpha_t], [sl.rk, sl.rk]);
+            let atan_et = lanes::atan([al.et_arg(&kt)])[0];
+            (kt, al.equivalent(&kt, &sl, eq, atan_et))
+        });
 
         // Stage 3: every Magic Formula curve.
         let [gxa, gxa0] = longitudinal::g_xa(c, &k);
