@@ -384,13 +384,8 @@ impl ModalFilter {
 /// into the gyroscopic whirl pair.
 pub fn held_rim_modes(tire: &RigidRing, omega_rim: f64) -> Result<Vec<Mode>, TireError> {
     let input = TireInput {
-        p_EC_E: Vec3::new(0.0, 0.0, 10.0),
-        v_EC_E: Vec3::zeros(),
-        r_EC: ringtire_core::Rot3::identity(),
-        w_EC_E: Vec3::zeros(),
         omega_rim,
-        plane: EffectivePlane::level(0.0),
-        pressure: 0.0,
+        ..TireInput::at_rest(Vec3::new(0.0, 0.0, 10.0))
     };
     let s0 = tire.initial_state(&input);
     let mut y0 = vec![0.0; RingState::LEN];

@@ -60,6 +60,22 @@ pub struct TireInput {
     pub pressure: f64,
 }
 
+impl TireInput {
+    /// A wheel at rest with its centre at `p_EC_E` [m] in E: upright, unsteered, not
+    /// spinning, over the level road z = 0, at the file's inflation pressure.
+    pub fn at_rest(p_EC_E: Vec3) -> Self {
+        Self {
+            p_EC_E,
+            v_EC_E: Vec3::zeros(),
+            r_EC: Rot3::identity(),
+            w_EC_E: Vec3::zeros(),
+            omega_rim: 0.0,
+            plane: EffectivePlane::level(0.0),
+            pressure: 0.0,
+        }
+    }
+}
+
 /// Contact-point quantities in ISO-W with MF-Tyre sign conventions
 /// (κ = −Vsx/Vx, tan α = Vsy/|Vx|, α > 0 gives Fy < 0).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -366,15 +366,7 @@ impl<T: Tire> Vehicle<T> {
             state,
             tire_state: [T::State::default(); 4],
             held: [HeldWheel {
-                input: TireInput {
-                    p_EC_E: Vec3::zeros(),
-                    v_EC_E: Vec3::zeros(),
-                    r_EC: Rot3::identity(),
-                    w_EC_E: Vec3::zeros(),
-                    omega_rim: 0.0,
-                    plane: EffectivePlane::level(0.0),
-                    pressure: 0.0,
-                },
+                input: TireInput::at_rest(Vec3::zeros()),
                 drive: 0.0,
                 capacity: 0.0,
             }; 4],
