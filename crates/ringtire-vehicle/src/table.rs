@@ -24,6 +24,18 @@ pub struct Table {
 impl Table {
     /// Build a table; `name` is the file key reported when the data are wrong.
     pub fn new(name: &str, x: Vec<f64>, y: Vec<f64>) -> Result<Self, VehicleError> {
+        Self::build(name, x, y, false)
+    }
+
+    /// A table with straight lines between the points (time schedules of inputs),
+    /// held constant outside.
+    pub fn new_linear(name: &str, x: Vec<f64>, y: Vec<f64>) -> Result<Self, VehicleError> {
+        Self::build(name, x, y, true)
+    }
+
+    /// Check the data and build the PCHIP table, or the `linear` one (held constant
+    /// outside: zero end slopes).
+    fn build(name: &str, x: Vec<f64>, y: Vec<f64>, linear: bool) -> Result<Self, VehicleError> {
         let bad = |reason: &str| VehicleError::BadTable {
             key: name.to_string(),
             reason: reason.to_string(),
@@ -58,6 +70,10 @@ impl Table {
                 (w0 + w1) / (w0 / d0 + w1 / d1)
             };
         }
+        if linear {
+            slope[0] = 0.0;
+            slope[n - 1] = 0.0;
+        }
         let mut t = Self {
             x,
             y,
@@ -65,7 +81,7 @@ impl Table {
             cubic: Vec::new(),
             inv_spacing: 0.0,
         };
-        t.expand(false);
+        t.expand(linear);
         Ok(t)
     }
 
@@ -112,17 +128,6 @@ impl Table {
         } else {
             self.x.partition_point(|v| *v <= x) - 1
         }
-    }
-
-    /// A table with straight lines between the points (time schedules of inputs),
-    /// held constant outside.
-    pub fn new_linear(name: &str, x: Vec<f64>, y: Vec<f64>) -> Result<Self, VehicleError> {
-        let mut t = Self::new(name, x, y)?;
-        let n = t.x.len();
-        t.slope[0] = 0.0;
-        t.slope[n - 1] = 0.0;
-        t.expand(true);
-        Ok(t)
     }
 
     /// A table scaled in x and y (unit conversion at the file boundary).
