@@ -1,7 +1,7 @@
 //! Prints `ringtire_mf::bench::mf_evals_per_s()`: `cargo run --release -p ringtire-mf --example speed`.
 //! With an argument N, instead runs exactly N evaluations (for instruction counting); with
-//! `chained`, prints the time per `forces_with_trail` call when each input depends on the
-//! previous output (as in the rigid ring's RK4 stages).
+//! `chained`, prints the time per `forces` and per `forces_with_trail` call when each input
+//! depends on the previous output (as in the rigid ring's RK4 stages).
 use std::hint::black_box;
 
 use ringtire_core::Stopwatch;
@@ -22,21 +22,28 @@ fn main() {
         None => println!("mf_evals_per_s {:.0}", ringtire_mf::bench::mf_evals_per_s()),
         Some("chained") => {
             let tyre = MagicFormula::from_file(path.as_ref()).unwrap();
-            let clock = Stopwatch::start();
-            let (mut n, mut carry) = (0u64, 0.0);
-            while clock.wall() < 1.5 {
-                for i in 0..1000 {
-                    // carry is 0, but the next input waits for this output.
-                    let x = input(i).with_slip(input(i).kappa + carry, input(i).alpha + carry);
-                    let (f, t) = tyre.forces_with_trail(&x, x.alpha * 0.9 + carry);
-                    carry = (f.fx + f.fy + f.mz + f.mx + f.my + t.t + t.mzr) * 0.0;
+            // µs per call; `carry` is 0, but each input waits for the previous output.
+            let chained = |f: &dyn Fn(&MfInput) -> f64| {
+                let clock = Stopwatch::start();
+                let (mut n, mut carry) = (0u64, 0.0);
+                while clock.wall() < 1.5 {
+                    for i in 0..1000 {
+                        let x = input(i);
+                        carry = f(&x.with_slip(x.kappa + carry, x.alpha + carry)) * 0.0;
+                    }
+                    n += 1000;
                 }
-                n += 1000;
-            }
-            println!(
-                "chained_forces_with_trail_us {:.4}",
                 1e6 * clock.spent() / n as f64
-            );
+            };
+            let forces = chained(&|x| {
+                let f = tyre.forces(x);
+                f.fx + f.fy + f.mz + f.mx + f.my
+            });
+            let with_trail = chained(&|x| {
+                let (f, t) = tyre.forces_with_trail(x, x.alpha * 0.9);
+                f.fx + f.fy + f.mz + f.mx + f.my + t.t + t.mzr
+            });
+            println!("chained_us forces {forces:.4} forces_with_trail {with_trail:.4}");
         }
         Some(arg) => {
             let n: usize = arg.parse().expect("a number of evaluations or `chained`");
