@@ -11,14 +11,20 @@
 //! and interpolated between them ([`Rig::step_on`]), so the road input is as accurate
 //! as the integrator.
 //!
+//! The schedules are piecewise linear in time; a step that one of their rows falls
+//! inside is split there, so that RK4 never integrates across a jump of a value or of
+//! its rate (which would make the error first-order in h).
+//!
 //! The brake is a friction torque: while the wheel spins it opposes the spin with its
-//! capacity; once the spin reaches zero the rim is locked (exactly Ω = 0) for as long as
-//! the torque needed to hold it stays within the capacity. No creep, no chatter.
+//! capacity; when the spin reaches zero (the crossing located within the step) the rim
+//! is locked (exactly Ω = 0) for as long as the torque needed to hold it stays within
+//! the capacity. No creep, no chatter.
 
 mod bench;
 mod config;
 
 use std::cell::Cell;
+use std::f64::consts::TAU;
 
 use nalgebra::Unit;
 use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
@@ -28,6 +34,8 @@ pub(crate) use bench::bench_mf;
 pub use bench::{RECOMMENDED_STEP_S, rig_flat_rtf};
 pub use config::{AxleSupport, RigConfig, Schedule, Spin, Surface};
 
+use config::Piece;
+
 use crate::TireError;
 use crate::envelope::{RoadContact, WheelPose};
 use crate::tire::{EffectivePlane, Tire, TireInput, TireOutput};
@@ -35,6 +43,13 @@ use crate::tire::{EffectivePlane, Tire, TireInput, TireOutput};
 /// Extra states of the rig after the tyre's: rim spin Ω [rad/s], axle height z [m],
 /// axle vertical velocity [m/s], distance travelled x [m].
 const RIG_STATES: usize = 4;
+
+/// A schedule row within this fraction of a step of the step's start or end is taken as
+/// at the start or end (the time is a sum of steps and carries their rounding).
+const ROW_SNAP: f64 = 1e-6;
+
+/// Regula-falsi passes that locate the time the braked spin reaches zero within a step.
+const LOCK_SEARCH_PASSES: usize = 2;
 
 /// The rig with its tyre, state and integrator.
 #[derive(Debug, Clone)]
@@ -49,19 +64,23 @@ pub struct Rig<T: Tire> {
     /// Contact half-length and half-width of the last tyre evaluation [m] (the estimate
     /// of the patch at the end of the last step that the road contact is given).
     patch: Cell<(f64, f64)>,
-    /// The carrier orientation at the last (slip angle, camber) [deg] asked for (the
-    /// schedules are mostly constant; the rotation costs two sine-cosine pairs).
-    orientation: Cell<((f64, f64), Rot3)>,
+    /// The end plane of the last [`Rig::step_on`], the start plane of the next one while
+    /// nothing else has moved the rig or replaced the plane since.
+    carried_plane: Option<EffectivePlane>,
     state: Vec<f64>,
+    /// The state at the start of the current interval (for locating a brake lock).
+    saved: Vec<f64>,
     time: f64,
     locked: bool,
     integrator: Rk4,
     warnings: Vec<String>,
 }
 
-/// The rig's right-hand side for one step (plane path, lock flag and schedules frozen).
+/// The rig's right-hand side over one interval (plane path, lock flag and schedule
+/// pieces frozen).
 struct RigSystem<'a, T: Tire> {
     rig: &'a Rig<T>,
+    drive: &'a Drive,
 }
 
 /// The effective road plane over one step [t0, t0 + h]: its values at the start, the
@@ -116,10 +135,63 @@ impl PlanePath {
     }
 }
 
-/// Kinematic inputs at one instant.
+/// The rig's schedules over an interval that none of their rows cuts, each a linear
+/// function of time (so the inputs are smooth within an RK4 step).
+#[derive(Debug, Clone, Copy)]
 struct Drive {
-    speed: f64,
-    orientation: Rot3,
+    speed_kmh: Piece,
+    slip_angle_deg: Piece,
+    camber_deg: Piece,
+    /// The carrier orientation while slip angle and camber are constant.
+    orientation: Option<Rot3>,
+    brake_nm: Piece,
+    drive_nm: Piece,
+    wheel_rpm: Option<Piece>,
+    /// Prescribed load [N] or axle height [m].
+    support: Piece,
+}
+
+impl Drive {
+    /// The pieces of `config`'s schedules that hold from `t` on.
+    fn from(config: &RigConfig, support: &AxleSupport, t: f64) -> Self {
+        let (slip_angle_deg, camber_deg) =
+            (config.slip_angle_deg.piece(t), config.camber_deg.piece(t));
+        let constant = slip_angle_deg.rate == 0.0 && camber_deg.rate == 0.0;
+        Self {
+            speed_kmh: config.speed_kmh.piece(t),
+            slip_angle_deg,
+            camber_deg,
+            orientation: constant.then(|| carrier(slip_angle_deg.at(t), camber_deg.at(t))),
+            brake_nm: config.brake_torque_nm.piece(t),
+            drive_nm: config.drive_torque_nm.piece(t),
+            wheel_rpm: config.wheel_speed_rpm.as_ref().map(|w| w.piece(t)),
+            support: match support {
+                AxleSupport::Load(s) | AxleSupport::Height(s) => s.piece(t),
+            },
+        }
+    }
+
+    /// Road speed [m/s].
+    fn speed(&self, t: f64) -> f64 {
+        self.speed_kmh.at(t) / 3.6
+    }
+
+    fn orientation(&self, t: f64) -> Rot3 {
+        self.orientation
+            .unwrap_or_else(|| carrier(self.slip_angle_deg.at(t), self.camber_deg.at(t)))
+    }
+
+    /// Driven rim speed [rad/s] (0 when the spin is free).
+    fn wheel_speed(&self, t: f64) -> f64 {
+        self.wheel_rpm.map_or(0.0, |w| w.at(t) * TAU / 60.0)
+    }
+}
+
+/// The carrier at slip angle `alpha_deg` and camber `gamma_deg`: heading yawed by −α
+/// from the travel direction (E x), then inclined by γ about the wheel's forward axis.
+fn carrier(alpha_deg: f64, gamma_deg: f64) -> Rot3 {
+    Rot3::from_axis_angle(&Vec3::z_axis(), -alpha_deg.to_radians())
+        * Rot3::from_axis_angle(&Vec3::x_axis(), gamma_deg.to_radians())
 }
 
 impl<T: Tire> Rig<T> {
@@ -140,8 +212,9 @@ impl<T: Tire> Rig<T> {
             pressure,
             plane: PlanePath::held(plane),
             patch: Cell::new((0.0, 0.0)),
-            orientation: Cell::new(((0.0, 0.0), Rot3::identity())),
+            carried_plane: None,
             state: vec![0.0; n],
+            saved: vec![0.0; n],
             time: 0.0,
             locked: false,
             integrator: Rk4::new(n),
@@ -151,33 +224,20 @@ impl<T: Tire> Rig<T> {
         Ok(rig)
     }
 
+    /// The schedule pieces that hold from `t` on.
     fn drive(&self, t: f64) -> Drive {
-        let c = &self.config;
-        let angles = (c.slip_angle_deg.at(t), c.camber_deg.at(t));
-        let (last, orientation) = self.orientation.get();
-        let orientation = if last == angles {
-            orientation
-        } else {
-            let (alpha, gamma) = (angles.0.to_radians(), angles.1.to_radians());
-            // Heading yawed by −α from the travel direction (E x), then inclined by γ
-            // about the wheel's forward axis.
-            let r = Rot3::from_axis_angle(&Vec3::z_axis(), -alpha)
-                * Rot3::from_axis_angle(&Vec3::x_axis(), gamma);
-            self.orientation.set((angles, r));
-            r
-        };
-        Drive {
-            speed: c.speed_kmh.at(t) / 3.6,
-            orientation,
-        }
+        Drive::from(&self.config, &self.support, t)
     }
 
     fn input_at(&self, t: f64, omega: f64, z: f64, vz: f64, x: f64) -> TireInput {
-        let d = self.drive(t);
+        self.input_with(&self.drive(t), t, omega, z, vz, x)
+    }
+
+    fn input_with(&self, d: &Drive, t: f64, omega: f64, z: f64, vz: f64, x: f64) -> TireInput {
         TireInput {
             p_EC_E: Vec3::new(x, 0.0, z),
-            v_EC_E: Vec3::new(d.speed, 0.0, vz),
-            r_EC: d.orientation,
+            v_EC_E: Vec3::new(d.speed(t), 0.0, vz),
+            r_EC: d.orientation(t),
             w_EC_E: Vec3::zeros(),
             omega_rim: omega,
             plane: self.plane.at(t),
@@ -194,7 +254,7 @@ impl<T: Tire> Rig<T> {
 
     fn initialise(&mut self) -> Result<(), TireError> {
         let n = T::State::LEN;
-        let speed = self.drive(0.0).speed;
+        let speed = self.drive(0.0).speed(0.0);
         let ground = self.plane.at(self.time).p_ER_E.z;
         // Spin from the rolling radius at the initial load (two fixed-point passes).
         let mut omega = 0.0;
@@ -210,7 +270,7 @@ impl<T: Tire> Rig<T> {
             let s = self.tire.initial_state(&input);
             let re = self.tire.evaluate(&s, &input).1.contact.re;
             omega = match self.config.spin {
-                Spin::Driven => self.wheel_speed(0.0),
+                Spin::Driven => self.drive(0.0).wheel_speed(0.0),
                 Spin::Free if re > 0.0 => speed / re,
                 Spin::Free => 0.0,
             };
@@ -253,35 +313,33 @@ impl<T: Tire> Rig<T> {
         Ok(0.5 * (lo + hi))
     }
 
-    fn wheel_speed(&self, t: f64) -> f64 {
-        self.config
-            .wheel_speed_rpm
-            .as_ref()
-            .map_or(0.0, |w| w.at(t) * std::f64::consts::TAU / 60.0)
-    }
-
     /// The tyre input and the rig's prescribed quantities at the current state.
     pub fn input(&self) -> TireInput {
         self.input_of(self.time, &self.state)
     }
 
     fn input_of(&self, t: f64, y: &[f64]) -> TireInput {
+        self.input_during(&self.drive(t), t, y)
+    }
+
+    /// The tyre input at time `t` and packed state `y` with the schedule pieces `d`.
+    fn input_during(&self, d: &Drive, t: f64, y: &[f64]) -> TireInput {
         let n = T::State::LEN;
         let omega = match self.config.spin {
-            Spin::Driven => self.wheel_speed(t),
+            Spin::Driven => d.wheel_speed(t),
             Spin::Free if self.locked => 0.0,
             Spin::Free => y[n],
         };
         let (z, vz) = match &self.support {
-            AxleSupport::Height(h) => (h.at(t), h.rate(t)),
+            AxleSupport::Height(_) => (d.support.at(t), d.support.rate),
             AxleSupport::Load(_) => (y[n + 1], y[n + 2]),
         };
-        self.input_at(t, omega, z, vz, y[n + 3])
+        self.input_with(d, t, omega, z, vz, y[n + 3])
     }
 
     /// Spin torque on the rim from the tyre and the drive (brake excluded) [N m].
-    fn spin_torque(&self, t: f64, input: &TireInput, out: &TireOutput) -> f64 {
-        out.m_hub_E.dot(&(input.r_EC * Vec3::y())) + self.config.drive_torque_nm.at(t)
+    fn spin_torque(d: &Drive, t: f64, input: &TireInput, out: &TireOutput) -> f64 {
+        out.m_hub_E.dot(&(input.r_EC * Vec3::y())) + d.drive_nm.at(t)
     }
 
     /// Advance by `h` [s] over `road`, seen through `contact`: the effective plane is
@@ -294,10 +352,11 @@ impl<T: Tire> Rig<T> {
         let t0 = self.time;
         let (a, b) = self.patch.get();
         let pose_start = self.stage_pose(0.0);
-        let mut start = if self.plane.h > 0.0 && self.plane.t0 + self.plane.h == t0 {
-            self.plane.end
-        } else {
-            contact.plane(road, &pose_start, a, b)
+        // The previous step_on's end plane, unless something moved the rig or replaced the
+        // plane since (then it is computed afresh at the current pose).
+        let mut start = match self.carried_plane.take() {
+            Some(plane) => plane,
+            None => contact.plane(road, &pose_start, a, b),
         };
         let pose_mid = self.stage_pose(0.5 * h);
         let pose_end = self.stage_pose(h);
@@ -323,7 +382,9 @@ impl<T: Tire> Rig<T> {
             mid,
             end,
         };
-        self.step(h);
+        if self.advance(h) {
+            self.carried_plane = Some(end);
+        }
     }
 
     /// The wheel's pose `tau` [s] after the current time, predicted from the schedules
@@ -333,74 +394,171 @@ impl<T: Tire> Rig<T> {
         let n = T::State::LEN;
         let (t, y) = (self.time, &self.state);
         let now = self.input_of(t, y);
-        let d = self.drive(t + tau);
+        let t1 = t + tau;
+        let d = self.drive(t1);
+        let speed = d.speed(t1);
         WheelPose {
-            p_EC_E: now.p_EC_E
-                + Vec3::new(0.5 * (now.v_EC_E.x + d.speed) * tau, 0.0, y[n + 2] * tau),
-            v_EC_E: Vec3::new(d.speed, 0.0, now.v_EC_E.z),
-            r_EC: d.orientation,
+            p_EC_E: now.p_EC_E + Vec3::new(0.5 * (now.v_EC_E.x + speed) * tau, 0.0, y[n + 2] * tau),
+            v_EC_E: Vec3::new(speed, 0.0, now.v_EC_E.z),
+            r_EC: d.orientation(t1),
         }
     }
 
     /// Advance by `h` [s] with the current plane (or the plane path of [`Self::step_on`]).
     pub fn step(&mut self, h: f64) {
-        let n = T::State::LEN;
-        let before = self.state[n];
-        let mut y = std::mem::take(&mut self.state);
-        let mut integrator = std::mem::replace(&mut self.integrator, Rk4::new(0));
-        integrator.step(&RigSystem { rig: self }, self.time, h, &mut y);
-        self.integrator = integrator;
-        self.state = y;
-        self.time += h;
-        if self.state.iter().any(|v| !v.is_finite()) {
-            if self.warnings.is_empty() {
-                self.warnings.push(format!(
-                    "rig state became non-finite at t = {:.6} s; state reset to rest",
-                    self.time
-                ));
+        self.carried_plane = None;
+        self.advance(h);
+    }
+
+    /// Advance by `h` [s], in one RK4 step per interval between the schedules' rows
+    /// that fall inside the step. False when the state became non-finite and was reset.
+    fn advance(&mut self, h: f64) -> bool {
+        let end = self.time + h;
+        let snap = ROW_SNAP * h;
+        loop {
+            let (a, b) = (self.time + snap, end - snap);
+            let row = self
+                .schedule_rows()
+                .filter_map(|s| s.breakpoint_in(a, b))
+                .reduce(f64::min);
+            let to = row.unwrap_or(end);
+            if !self.interval(to) {
+                return false;
             }
-            self.initialise().ok();
-            return;
-        }
-        if self.config.spin == Spin::Free {
-            self.update_brake_lock(before, h);
+            if row.is_none() {
+                return true;
+            }
         }
     }
 
-    fn update_brake_lock(&mut self, before: f64, h: f64) {
+    /// Every schedule the rig reads.
+    fn schedule_rows(&self) -> impl Iterator<Item = &Schedule> {
+        let c = &self.config;
+        let support = match &self.support {
+            AxleSupport::Load(s) | AxleSupport::Height(s) => s,
+        };
+        [
+            &c.speed_kmh,
+            &c.slip_angle_deg,
+            &c.camber_deg,
+            &c.brake_torque_nm,
+            &c.drive_torque_nm,
+            support,
+        ]
+        .into_iter()
+        .chain(c.wheel_speed_rpm.as_ref())
+    }
+
+    /// Integrate from the current time to `to` with no schedule row inside: one RK4 step,
+    /// or, when the braked spin reaches zero within it, up to that instant, the lock
+    /// decision there, and the rest. False when the state became non-finite.
+    fn interval(&mut self, to: f64) -> bool {
         let n = T::State::LEN;
-        let t = self.time;
-        let capacity = self.config.brake_torque_nm.at(t);
-        if self.locked {
-            let input = self.input();
-            let ts = self
-                .tire
-                .evaluate(&T::State::unpack(&self.state[..n]), &input);
-            if capacity <= 0.0 || self.spin_torque(t, &input, &ts.1).abs() > capacity {
-                self.locked = false;
-            }
+        let t0 = self.time;
+        let drive = self.drive(0.5 * (t0 + to));
+        let braking = self.config.spin == Spin::Free && drive.brake_nm.at(t0) > 0.0;
+        if self.config.spin == Spin::Free {
+            self.hold_or_release(&drive, t0);
+        }
+        let watch = braking && !self.locked && self.state[n] != 0.0;
+        if watch {
+            self.saved.copy_from_slice(&self.state);
+        }
+        self.rk4(&drive, t0, to);
+        if !self.finite_or_reset() {
+            return false;
+        }
+        let (before, after) = (self.saved[n], self.state[n]);
+        if watch && (after == 0.0 || after.signum() != before.signum()) {
+            let at = self.locate_stop(&drive, t0, to);
             self.state[n] = 0.0;
-        } else if capacity > 0.0 {
-            let now = self.state[n];
-            // The spin crossed zero, or would within a step of full brake deceleration.
-            let threshold = capacity * h / self.spin_inertia;
-            if now * before <= 0.0 || now.abs() < threshold {
-                self.state[n] = 0.0;
-                self.locked = true;
-                let input = self.input();
-                let ts = self
-                    .tire
-                    .evaluate(&T::State::unpack(&self.state[..n]), &input);
-                if self.spin_torque(t, &input, &ts.1).abs() > capacity {
-                    self.locked = false;
-                    self.state[n] = now;
+            self.hold_or_release(&drive, at);
+            if to > at {
+                self.rk4(&drive, at, to);
+                if !self.finite_or_reset() {
+                    return false;
                 }
             }
         }
+        self.time = to;
+        true
+    }
+
+    /// One RK4 step from `t0` to `t1` with the schedule pieces `drive`.
+    fn rk4(&mut self, drive: &Drive, t0: f64, t1: f64) {
+        let mut y = std::mem::take(&mut self.state);
+        let mut integrator = std::mem::replace(&mut self.integrator, Rk4::new(0));
+        let system = RigSystem { rig: self, drive };
+        integrator.step(&system, t0, t1 - t0, &mut y);
+        self.integrator = integrator;
+        self.state = y;
+    }
+
+    /// The spin reached zero between `t0` (state in `saved`) and `t1`: find when by regula
+    /// falsi on Ω (each pass one RK4 step from the bracket's start), leave the state at
+    /// that instant and return it.
+    fn locate_stop(&mut self, drive: &Drive, t0: f64, t1: f64) -> f64 {
+        let n = T::State::LEN;
+        let (mut lo, mut hi) = (t0, t1);
+        let (mut w_lo, mut w_hi) = (self.saved[n], self.state[n]);
+        let mut at = t1;
+        for _ in 0..LOCK_SEARCH_PASSES {
+            at = lo + (hi - lo) * w_lo / (w_lo - w_hi);
+            self.state.copy_from_slice(&self.saved);
+            self.rk4(drive, lo, at);
+            let w = self.state[n];
+            if w != 0.0 && w.signum() == w_lo.signum() {
+                // Not yet at rest: the stop is later; continue from here.
+                (lo, w_lo) = (at, w);
+                self.saved.copy_from_slice(&self.state);
+            } else {
+                (hi, w_hi) = (at, w);
+            }
+        }
+        at
+    }
+
+    /// At time `t` with the spin at zero or locked: lock the rim while the torque that
+    /// holds it at rest is within the brake's capacity, release it otherwise.
+    fn hold_or_release(&mut self, drive: &Drive, t: f64) {
+        let n = T::State::LEN;
+        if !(self.locked || self.state[n] == 0.0) {
+            return;
+        }
+        let capacity = drive.brake_nm.at(t);
+        if capacity <= 0.0 {
+            self.locked = false;
+            return;
+        }
+        self.state[n] = 0.0;
+        self.locked = true;
+        let input = self.input_during(drive, t, &self.state);
+        let out = self
+            .tire
+            .evaluate(&T::State::unpack(&self.state[..n]), &input)
+            .1;
+        self.locked = Self::spin_torque(drive, t, &input, &out).abs() <= capacity;
+    }
+
+    /// False (after resetting to rest, with a warning) when the state is not finite.
+    fn finite_or_reset(&mut self) -> bool {
+        if self.state.iter().all(|v| v.is_finite()) {
+            return true;
+        }
+        if self.warnings.is_empty() {
+            self.warnings.push(format!(
+                "rig state became non-finite near t = {:.6} s; state reset to rest",
+                self.time
+            ));
+        }
+        self.locked = false;
+        self.initialise().ok();
+        false
     }
 
     /// Replace the effective road plane, held from the next step on.
     pub fn set_plane(&mut self, plane: EffectivePlane) {
+        self.carried_plane = None;
         self.plane = PlanePath::held(plane);
     }
 
@@ -458,11 +616,17 @@ impl<T: Tire> Rig<T> {
 
     /// Time derivative of a packed state at the current time and plane.
     pub fn derivative_of(&self, y: &[f64], dy: &mut [f64]) {
-        RigSystem { rig: self }.derivative(self.time, y, dy);
+        let drive = self.drive(self.time);
+        RigSystem {
+            rig: self,
+            drive: &drive,
+        }
+        .derivative(self.time, y, dy);
     }
 
     /// Overwrite the packed state (same layout as [`Self::packed_state`]).
     pub fn set_packed_state(&mut self, y: &[f64]) {
+        self.carried_plane = None;
         self.state.copy_from_slice(y);
     }
 
@@ -568,9 +732,9 @@ impl<T: Tire> System for RigSystem<'_, T> {
     }
 
     fn derivative(&self, t: f64, y: &[f64], dy: &mut [f64]) {
-        let rig = self.rig;
+        let (rig, d) = (self.rig, self.drive);
         let n = T::State::LEN;
-        let input = rig.input_of(t, y);
+        let input = rig.input_during(d, t, y);
         let (ds, out) = rig.tire.evaluate(&T::State::unpack(&y[..n]), &input);
         rig.patch.set((out.contact.a, out.contact.b));
         ds.pack(&mut dy[..n]);
@@ -579,16 +743,15 @@ impl<T: Tire> System for RigSystem<'_, T> {
             Spin::Free if rig.locked => 0.0,
             Spin::Free => {
                 let omega = y[n];
-                let brake =
-                    rig.config.brake_torque_nm.at(t) * -omega.signum() * f64::from(omega != 0.0);
-                (rig.spin_torque(t, &input, &out) + brake) / rig.spin_inertia
+                let brake = d.brake_nm.at(t) * -omega.signum() * f64::from(omega != 0.0);
+                (Rig::<T>::spin_torque(d, t, &input, &out) + brake) / rig.spin_inertia
             }
         };
         match &rig.support {
-            AxleSupport::Load(fz) => {
+            AxleSupport::Load(_) => {
                 dy[n + 1] = y[n + 2];
                 let damper = rig.config.axle_damping_nspm * y[n + 2];
-                dy[n + 2] = (out.f_hub_E.z - fz.at(t) - damper) / rig.config.axle_mass_kg;
+                dy[n + 2] = (out.f_hub_E.z - d.support.at(t) - damper) / rig.config.axle_mass_kg;
             }
             AxleSupport::Height(_) => {
                 dy[n + 1] = 0.0;
