@@ -332,6 +332,17 @@ impl ModalFilter {
         let lin = Linearised::of(&rig, rim_inertia);
         let evd = eigen(&lin.jac)?;
         let left = evd.U().partial_piv_lu().inverse();
+        let n = lin.y0.len();
+        if (0..n)
+            .any(|i| (0..n).any(|j| !(left[(i, j)].re.is_finite() && left[(i, j)].im.is_finite())))
+        {
+            return Err(TireError::Config {
+                key: "modes".into(),
+                message: "the linearisation has no complete set of eigenvectors here \
+                          (repeated eigenvalues): modal coordinates are not defined"
+                    .into(),
+            });
+        }
         let mut channels: Vec<ModalChannel> = Vec::new();
         for (mode, k, motion) in oscillatory(&evd, |c| lin.motion(c)) {
             let (i, unit) = motion.carrier();
@@ -343,7 +354,7 @@ impl ModalFilter {
             channels.push(ModalChannel {
                 mode,
                 channel: Channel::new(name, unit),
-                left: (0..lin.y0.len()).map(|j| left[(k, j)]).collect(),
+                left: (0..n).map(|j| left[(k, j)]).collect(),
                 gain: evd.U()[(i, k)] * c64::new(2.0, 0.0),
             });
         }
