@@ -11,22 +11,17 @@ use crate::scaled::Scaled;
 /// Small value against singularities [P2012 (4.E6a)].
 pub(crate) const EPS: f64 = 1e-6;
 
-/// MATLAB `sign`: −1, 0 or 1 (MFeval relies on sign(0) = 0 where it does not guard).
+/// MATLAB `sign`: −1, 0 or 1 (MFeval relies on sign(0) = 0 where it does not guard); 0
+/// for NaN. Without branches: the signs of slips are random, their branches mispredicted.
 #[inline]
 pub(crate) fn sign(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
+    f64::from(u8::from(x > 0.0)) - f64::from(u8::from(x < 0.0))
 }
 
-/// MFeval's guarded sign: sign(0) := 1.
+/// MFeval's guarded sign: sign(0) := 1 (and 1 for NaN), without a branch.
 #[inline]
 pub(crate) fn sign_nz(x: f64) -> f64 {
-    if x < 0.0 { -1.0 } else { 1.0 }
+    1.0 - 2.0 * f64::from(u8::from(x < 0.0))
 }
 
 /// One Magic Formula curve `sin(C atan(B x − E (B x − atan(B x))) + q·π/2)` awaiting

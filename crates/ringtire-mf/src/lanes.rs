@@ -18,7 +18,7 @@
 //!   for |k| < 2²⁰), then sin r = r + r³ S(r²), cos r = 1 − r²/2 + r⁴ C(r²) and the quadrant
 //!   k mod 4. Lanes beyond |x| = 10⁵ (never in the Magic Formula) are redone by `f64`.
 
-use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, FRAC_PI_4};
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_4};
 
 use wide::{f64x4, u64x4};
 
@@ -56,8 +56,7 @@ const COS_P: [f64; 6] = [
 const PIO2_1: f64 = 1.5707963267341256;
 const PIO2_2: f64 = 6.077100506303966e-11;
 const PIO2_3: f64 = 2.0222662487959506e-21;
-/// Low parts of π/2 and π/4 (the f64 constants are rounded down by these).
-const PIO2_LO: f64 = 6.123233995736766e-17;
+/// Low part of π/4 (the f64 constant is rounded down by it).
 const PIO4_LO: f64 = 3.061616997868383e-17;
 /// tan(3π/8) = 1 + √2 and tan(π/8) = √2 − 1.
 const TAN_3PI_8: f64 = 2.414213562373095;
@@ -109,12 +108,15 @@ fn atan_ratio(p: V, q: V) -> V {
         p.simd_gt(splat(TAN_3PI_8) * q),
         p.simd_gt(splat(TAN_PI_8) * q),
     );
-    // One division for the three ranges of a = p/q: t = −1/a, (a − 1)/(a + 1) or a.
-    let num = big.select(-q, mid.select(p - q, p));
-    let den = big.select(p, mid.select(p + q, q));
+    // One division for the three ranges of a = p/q: t = −1/a, (a − 1)/(a + 1) or a, and
+    // π/2, π/4 or 0 added. `big` implies `mid`, so masked sums pick them (the terms that
+    // are masked off are exact zeros, π/4 + π/4 = π/2 exactly).
+    let num = (!big & p) - (mid & q);
+    let den = (mid & p) + (!big & q);
     let t = num / den;
-    let hi = big.select(splat(FRAC_PI_2), mid.select(splat(FRAC_PI_4), splat(0.0)));
-    let lo = big.select(splat(PIO2_LO), mid.select(splat(PIO4_LO), splat(0.0)));
+    let (pi4, pi4_lo) = (splat(FRAC_PI_4), splat(PIO4_LO));
+    let hi = (big & pi4) + (mid & pi4);
+    let lo = (big & pi4_lo) + (mid & pi4_lo);
     let u = t * t;
     hi + (lo + (t + t * u * estrin11(&ATAN_P, u)))
 }
@@ -122,7 +124,8 @@ fn atan_ratio(p: V, q: V) -> V {
 /// Arc tangent [rad], in [−π/2, π/2].
 #[inline(always)]
 fn atan_v(x: V) -> V {
-    atan_ratio(x.abs(), splat(1.0)).copysign(x)
+    // atan_ratio ≥ 0: the sign bit of x ORed in.
+    atan_ratio(x.abs(), splat(1.0)) | (x & splat(-0.0))
 }
 
 /// x = kπ/2 + r, |r| ≤ π/4 (about), for |x| ≤ [`REDUCE_MAX`]: (r, k mod 4).
@@ -281,6 +284,7 @@ pub(crate) fn curves<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::FRAC_PI_2;
 
     /// Dense grids: uniform on ±10, geometric from 1e-300 to 1e300, the reduction and
     /// branch boundaries ±1 ulp.
