@@ -194,15 +194,7 @@ fn static_stiffnesses_equal_the_tir_values() {
     let tire = ring();
     // Height that carries 4000 N at rest.
     let at = |z: f64| {
-        let input = TireInput {
-            p_EC_E: Vec3::new(0.0, 0.0, z),
-            v_EC_E: Vec3::zeros(),
-            r_EC: Rot3::identity(),
-            w_EC_E: Vec3::zeros(),
-            omega_rim: 0.0,
-            plane: EffectivePlane::level(0.0),
-            pressure: 0.0,
-        };
+        let input = TireInput::at_rest(Vec3::new(0.0, 0.0, z));
         let s = tire.initial_state(&input);
         (tire.evaluate(&s, &input).1.f_hub_E.z, s)
     };
