@@ -15,13 +15,13 @@ pub(crate) const EPS: f64 = 1e-6;
 /// for NaN. Without branches: the signs of slips are random, their branches mispredicted.
 #[inline]
 pub(crate) fn sign(x: f64) -> f64 {
-    f64::from(u8::from(x > 0.0)) - f64::from(u8::from(x < 0.0))
+    (if x > 0.0 { 1.0 } else { 0.0 }) - (if x < 0.0 { 1.0 } else { 0.0 })
 }
 
-/// MFeval's guarded sign: sign(0) := 1 (and 1 for NaN), without a branch.
+/// MFeval's guarded sign: sign(0) := 1.
 #[inline]
 pub(crate) fn sign_nz(x: f64) -> f64 {
-    1.0 - 2.0 * f64::from(u8::from(x < 0.0))
+    if x < 0.0 { -1.0 } else { 1.0 }
 }
 
 /// One Magic Formula curve `sin(C atan(B x − E (B x − atan(B x))) + q·π/2)` awaiting

@@ -214,7 +214,12 @@ fn outside(x: f64) -> bool {
 /// Lanes outside the reduced range redone by `f64`: `f(i)` is lane i's value.
 #[inline(always)]
 fn fix_wide<const N: usize>(x: &[f64; N], y: &mut [f64; N], f: impl Fn(usize) -> f64) {
-    if x.iter().any(|&v| outside(v)) {
+    // The test on whole vectors (the padding zeros are inside).
+    let mut inside = true;
+    for i in (0..N).step_by(W) {
+        inside &= V::new(vector(x, i)).abs().simd_le(splat(REDUCE_MAX)).all();
+    }
+    if !inside {
         redo_wide(x, y, f);
     }
 }
