@@ -56,8 +56,9 @@ const COS_P: [f64; 6] = [
 const PIO2_1: f64 = 1.5707963267341256;
 const PIO2_2: f64 = 6.077100506303966e-11;
 const PIO2_3: f64 = 2.0222662487959506e-21;
-/// Low part of π/4 (the f64 constant is rounded down by it).
-const PIO4_LO: f64 = 3.061616997868383e-17;
+/// Low part of π/4 (the f64 constant is rounded down by it), as a ratio to it: times π/4 or
+/// π/2 (twice as much) it gives the low parts exactly.
+const PI_LO_RATIO: f64 = 3.8981718325193755e-17;
 /// tan(3π/8) = 1 + √2 and tan(π/8) = √2 − 1.
 const TAN_3PI_8: f64 = 2.414213562373095;
 const TAN_PI_8: f64 = 0.41421356237309503;
@@ -114,9 +115,9 @@ fn atan_ratio(p: V, q: V) -> V {
     let num = (!big & p) - (mid & q);
     let den = (mid & p) + (!big & q);
     let t = num / den;
-    let (pi4, pi4_lo) = (splat(FRAC_PI_4), splat(PIO4_LO));
+    let pi4 = splat(FRAC_PI_4);
     let hi = (big & pi4) + (mid & pi4);
-    let lo = (big & pi4_lo) + (mid & pi4_lo);
+    let lo = hi * splat(PI_LO_RATIO);
     let u = t * t;
     hi + (lo + (t + t * u * estrin11(&ATAN_P, u)))
 }
