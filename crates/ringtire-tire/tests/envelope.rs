@@ -375,29 +375,6 @@ fn bad_parameters_and_inputs_are_rejected_or_harmless() {
     assert!(q.p_ER_E.z.is_finite() && q.n_R_E.z.is_finite());
 }
 
-struct Saddle {
-    k: f64,
-}
-impl Road for Saddle {
-    fn height(&self, x: f64, y: f64) -> f64 {
-        self.k * (x - 1.0) * y
-    }
-}
-
-/// On the twisted road z = k·(x − 1)·y each row is a line of slope k·y_j, so every cam
-/// of a row lifts by the same amount L(k·y_j): the forward slope is exactly k·y_j per row
-/// and the twist ∂(tan βy)/∂y is exactly k.
-#[test]
-fn twisted_road_gives_its_twist() {
-    let k = 0.5;
-    let road = Saddle { k };
-    let mut env = Enveloper::new(EnvelopeParams::tno_205_60r15(), B).unwrap();
-    env.update(&road, &pose(1.0, 0.0, 0.0, 10.0), A, B);
-    let e = env.envelope();
-    assert!((e.twist - k).abs() < 1e-9, "twist {}", e.twist);
-    assert!(e.beta_y.abs() < 1e-12);
-}
-
 /// The enveloper against the definition, computed by brute force: road samples every
 /// ROAD_INCREMENT along each row at the path positions i·ROAD_INCREMENT (the wheel drives
 /// along +x, so the path coordinate is the earth x), linear in between on the fine grid
@@ -443,7 +420,9 @@ fn cam_heights_equal_the_brute_force_maximum() {
                 .map(|d| fine(n + d, y) - contour[d.unsigned_abs() as usize])
                 .fold(f64::NEG_INFINITY, f64::max)
         };
-        let moves = [0.0054, 0.0054, 0.022, 0.0, -0.0031, 0.0054, 0.3, 0.022, 0.0011];
+        let moves = [
+            0.0054, 0.0054, 0.022, 0.0, -0.0031, 0.0054, 0.3, 0.022, 0.0011,
+        ];
         let mut x = 0.55;
         let mut z = vec![0.0; nw * nl];
         let mut worst: f64 = 0.0;
@@ -470,7 +449,10 @@ fn cam_heights_equal_the_brute_force_maximum() {
                 }
             }
             let yy: f64 = env.rows_y().iter().map(|y| y * y).sum();
-            assert!((e.height - 0.5 * (zf + zr)).abs() < 1e-12, "{name}: w at {x}");
+            assert!(
+                (e.height - 0.5 * (zf + zr)).abs() < 1e-12,
+                "{name}: w at {x}"
+            );
             assert!((e.beta_y.tan() - (zf - zr) / e.spacing).abs() < 1e-10);
             assert!((e.beta_x.tan() - moment / (nl as f64 * yy)).abs() < 1e-10);
         }

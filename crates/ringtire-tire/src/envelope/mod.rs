@@ -46,7 +46,7 @@ use crate::EffectivePlane;
 use nalgebra::Unit;
 use ringtire_core::{Rot3, Vec3};
 use ringtire_road::Road;
-use window::Window;
+use window::{Runs, Window};
 
 /// Fine interpolation points per road sample: the cam-height nodes are spaced
 /// `road_increment / FINE_PER_SAMPLE` apart.
@@ -97,10 +97,6 @@ pub struct Envelope {
     pub d_beta_y_dt: f64,
     /// Effective road curvature d²z/dx² along the heading [1/m] (positive concave up).
     pub curvature: f64,
-    /// Twist of the effective road ∂(tan βy)/∂y [1/m]: the forward slope of the left
-    /// rows minus the right, per metre of width (an oblique obstacle's yaw input;
-    /// diagnostic, not part of seed Eq. 1).
-    pub twist: f64,
     /// Front–rear cam spacing l_s used [m].
     pub spacing: f64,
     /// Distance travelled along the path, the cache coordinate [m].
@@ -128,16 +124,21 @@ pub struct Enveloper {
     rows_yy: f64,
     /// Least-squares curvature weights along the length.
     parabola_weights: Vec<f64>,
+    /// Road samples per row, then (column n_width) their common value if every row's
+    /// sample is the same, else NaN.
     samples: Window,
-    fine: Window,
+    fine: Runs,
     nodes: Window,
     /// Scratch for batch road sampling.
     xy: Vec<(f64, f64)>,
     z: Vec<f64>,
-    /// Per-row bound used by the pruned search: the largest road sample per row over the
-    /// sample index range (inclusive) it was taken over.
+    /// What the search knows about the road samples within a node's reach, over the
+    /// sample index range (inclusive) `reach_range`: either they are all one value
+    /// (`level`: every cam height there is that value) or `row_max` holds the largest
+    /// sample per row, the pruned search's bound.
+    reach_range: Option<(i64, i64)>,
+    level: Option<Level>,
     row_max: Vec<f64>,
-    row_max_range: Option<(i64, i64)>,
     /// Path state.
     travel: f64,
     ground: Option<(f64, f64)>,
@@ -169,7 +170,7 @@ impl Enveloper {
         let fine_span = node_span + 2 * reach_steps + 2;
         let sample_span = fine_span / FINE_PER_SAMPLE + 4;
         let nw = params.n_width;
-        let samples = Window::new(sample_span, nw);
+        let samples = Window::new(sample_span, nw + 1);
         let batch = samples.capacity() * nw;
         let mut env = Self {
             params,
@@ -182,12 +183,13 @@ impl Enveloper {
             rows_yy: 0.0,
             parabola_weights: parabola_weights(params.n_length),
             samples,
-            fine: Window::new(fine_span, nw),
+            fine: Runs::new(fine_span, nw),
             nodes: Window::new(node_span, nw + 2),
             xy: vec![(0.0, 0.0); batch],
             z: vec![0.0; batch],
+            reach_range: None,
+            level: None,
             row_max: vec![0.0; nw],
-            row_max_range: None,
             travel: 0.0,
             ground: None,
             heading: (1.0, 0.0),
@@ -226,12 +228,14 @@ impl Enveloper {
     fn place_rows(&mut self, half_width: f64) {
         self.half_width = half_width;
         let nw = self.params.n_width;
-        for (j, y) in self.rows_y.iter_mut().enumerate() {
-            *y = if nw == 1 {
-                0.0
-            } else {
-                -half_width + 2.0 * half_width * j as f64 / (nw - 1) as f64
-            };
+        // exactly antisymmetric (y_(nw−1−j) = −y_j), so a level road has no camber moment
+        for j in 0..nw / 2 {
+            let y = half_width - 2.0 * half_width * j as f64 / (nw - 1) as f64;
+            self.rows_y[nw - 1 - j] = y;
+            self.rows_y[j] = -y;
+        }
+        if nw % 2 == 1 {
+            self.rows_y[nw / 2] = 0.0;
         }
         self.rows_yy = self.rows_y.iter().map(|y| y * y).sum();
         self.ground = None;
@@ -282,7 +286,7 @@ impl Enveloper {
     /// the axis is (nearly) vertical.
     fn heading_of(&self, r_EC: &Rot3) -> (f64, f64) {
         let x = r_EC * Vec3::x();
-        let norm = x.x.hypot(x.y);
+        let norm = (x.x * x.x + x.y * x.y).sqrt();
         if norm > 1e-6 && norm.is_finite() {
             (x.x / norm, x.y / norm)
         } else {
@@ -313,7 +317,7 @@ impl Enveloper {
                 self.samples.clear();
                 self.fine.clear();
                 self.nodes.clear();
-                self.row_max_range = None;
+                self.reach_range = None;
             }
         }
         self.ground = Some(ground);
@@ -339,9 +343,9 @@ impl Enveloper {
             for f in range {
                 let i = f.div_euclid(m);
                 let t = f.rem_euclid(m) as f64 / m as f64;
-                let (z0, z1) = (self.samples.slot(i), self.samples.slot(i + 1));
-                for ((o, &a), &b) in self.fine.slot_mut(f).iter_mut().zip(z0).zip(z1) {
-                    *o = a + t * (b - a);
+                for j in 0..self.params.n_width {
+                    let (a, b) = (self.samples.get(i, j), self.samples.get(i + 1, j));
+                    self.fine.set(f, j, a + t * (b - a));
                 }
             }
         }
@@ -354,11 +358,11 @@ impl Enveloper {
 
     /// Sample the road along every row at the sample indices `range`.
     fn sample_road<R: Road + ?Sized>(&mut self, road: &R, range: std::ops::Range<i64>) {
-        if let Some((lo, hi)) = self.row_max_range
+        if let Some((lo, hi)) = self.reach_range
             && range.start <= hi
             && range.end > lo
         {
-            self.row_max_range = None;
+            self.reach_range = None;
         }
         let nw = self.params.n_width;
         let (hx, hy) = self.heading;
@@ -382,6 +386,12 @@ impl Enveloper {
                     // a road that returns NaN is treated as level ground there
                     *s = if z.is_finite() { z } else { 0.0 };
                 }
+                let first = slot[0];
+                slot[nw] = if slot[1..nw].iter().all(|&z| z == first) {
+                    first
+                } else {
+                    f64::NAN
+                };
             }
             start = end;
         }
@@ -389,42 +399,84 @@ impl Enveloper {
 
     /// Cam height at node `n` for every row: the exact maximum of
     /// `h(x) − z_low(x − X)` over the fine grid within the reach (seed Eq. 2), pruned
-    /// by the largest road sample in the window; then the row sum and y-moment.
+    /// by the largest road sample in the window; then the row sum and y-moment. Where
+    /// every road sample within the reach has one value z (a level stretch), every fine
+    /// point is z and the contour is positive off its lowest point, so the maximum is z
+    /// itself: no search.
     fn compute_node(&mut self, n: i64) {
         let m = FINE_PER_SAMPLE as i64;
         let w = self.reach_steps as i64;
         let nw = self.params.n_width;
         // Consecutive nodes share their road samples (the range moves by one sample every
-        // FINE_PER_SAMPLE nodes): the per-row bound is recomputed only when it changes.
+        // FINE_PER_SAMPLE nodes): what is known about them is recomputed only when it changes.
         let range = ((n - w).div_euclid(m), (n + w).div_euclid(m) + 1);
-        if self.row_max_range != Some(range) {
-            self.row_max.fill(f64::NEG_INFINITY);
-            for i in range.0..=range.1 {
-                for (r, &z) in self.row_max.iter_mut().zip(self.samples.slot(i)) {
-                    *r = r.max(z);
-                }
-            }
-            self.row_max_range = Some(range);
+        if self.reach_range != Some(range) {
+            self.survey(range);
         }
-        let fine = &self.fine;
+        if let Some(level) = self.level {
+            let node = self.nodes.slot_mut(n);
+            node[..nw].fill(level.height);
+            (node[nw], node[nw + 1]) = (level.sum, level.moment);
+            return;
+        }
         let node = self.nodes.slot_mut(n);
-        let (mut sum, mut moment) = (0.0, 0.0);
-        let rows = self.row_max.iter().zip(&self.rows_y).enumerate();
-        for (j, (&slack, &y)) in rows {
-            let mut best = fine.get(n, j);
-            for (d, &zl) in (1..=w).zip(&self.contour[1..]) {
+        let mut sum = 0.0;
+        for (j, (z, &slack)) in node[..nw].iter_mut().zip(&self.row_max).enumerate() {
+            // the row's fine points n − w … n + w, contiguous
+            let run = self.fine.run(n - w, 2 * w as usize + 1, j);
+            let (behind, ahead) = run.split_at(w as usize);
+            let mut best = ahead[0];
+            let pairs = behind.iter().rev().zip(&ahead[1..]);
+            for (&zl, (&b, &a)) in self.contour[1..].iter().zip(pairs) {
                 if zl >= slack - best {
                     break;
                 }
-                let cand = fine.get(n - d, j).max(fine.get(n + d, j)) - zl;
-                best = best.max(cand);
+                // samples are finite: plain comparisons instead of NaN-aware max
+                let v = if b > a { b } else { a } - zl;
+                if v > best {
+                    best = v;
+                }
             }
-            node[j] = best;
+            *z = best;
             sum += best;
-            moment += y * best;
         }
         node[nw] = sum;
-        node[nw + 1] = moment;
+        node[nw + 1] = row_moment(&self.rows_y, &node[..nw]);
+    }
+
+    /// Survey the road samples of the index range `range` (inclusive): one level, or the
+    /// per-row maxima.
+    fn survey(&mut self, range: (i64, i64)) {
+        let nw = self.params.n_width;
+        let was_rough = self.level.is_none();
+        let z = self.samples.get(range.0, nw);
+        // NaN (a slot whose rows differ) is equal to nothing
+        let level = (range.0 + 1..=range.1).all(|i| self.samples.get(i, nw) == z) && !z.is_nan();
+        self.level = level.then(|| Level {
+            height: z,
+            // the sum as the search's loop forms it, so the result is the same
+            sum: self.rows_y.iter().fold(0.0, |s, _| s + z),
+            moment: 0.0,
+        });
+        if self.level.is_none() {
+            let stepped = was_rough && self.reach_range == Some((range.0 - 1, range.1 - 1));
+            for j in 0..nw {
+                // one sample left the range and one entered: unless the one that left was
+                // the maximum, the maximum is the larger of the old one and the new sample
+                let r = &mut self.row_max[j];
+                if stepped && self.samples.get(range.0 - 1, j) < *r {
+                    let z = self.samples.get(range.1, j);
+                    if z > *r {
+                        *r = z;
+                    }
+                } else {
+                    *r = (range.0..=range.1)
+                        .map(|i| self.samples.get(i, j))
+                        .fold(f64::NEG_INFINITY, |m, z| if z > m { z } else { m });
+                }
+            }
+        }
+        self.reach_range = Some(range);
     }
 
     /// Node column `col` linearly interpolated at path position `x`, and its slope d/ds.
@@ -468,23 +520,26 @@ impl Enveloper {
         let h = self.fine_step;
         let (mut moment, mut parabola) = (0.0, 0.0);
         let (mut zr, mut zf, mut dzr, mut dzf) = (0.0, 0.0, 0.0, 0.0);
-        let (mut yr, mut yf) = (0.0, 0.0);
+        // cam k at node coordinate u0 + k·du
+        let u0 = (self.travel - 0.5 * spacing) / h;
+        let du = spacing / ((nl - 1) as f64 * h);
         for (k, &ck) in self.parabola_weights.iter().enumerate() {
-            let u = self.cam_x(k, spacing) / h;
+            let u = u0 + k as f64 * du;
             let n = floor_index(u);
             let t = u - n as f64;
-            let (a, b) = (self.nodes.slot(n), self.nodes.slot(n + 1));
-            let sum = a[nw] + t * (b[nw] - a[nw]);
-            let ym = a[nw + 1] + t * (b[nw + 1] - a[nw + 1]);
-            moment += ym;
+            let (s0, s1) = (self.nodes.get(n, nw), self.nodes.get(n + 1, nw));
+            let (y0, y1) = (self.nodes.get(n, nw + 1), self.nodes.get(n + 1, nw + 1));
+            let sum = s0 + t * (s1 - s0);
+            moment += y0 + t * (y1 - y0);
             parabola += ck * sum;
             if k == 0 {
-                (zr, dzr, yr) = (sum, (b[nw] - a[nw]) / h, ym);
+                (zr, dzr) = (sum, s1 - s0);
             }
             if k == nl - 1 {
-                (zf, dzf, yf) = (sum, (b[nw] - a[nw]) / h, ym);
+                (zf, dzf) = (sum, s1 - s0);
             }
         }
+        let (dzr, dzf) = (dzr / h, dzf / h);
         let (zf, zr, dzf, dzr) = (zf * inv_nw, zr * inv_nw, dzf * inv_nw, dzr * inv_nw);
         let height = 0.5 * (zf + zr); // seed Eq. (1): w
         let tan_y = (zf - zr) / spacing; // seed Eq. (1): tan βy
@@ -499,15 +554,10 @@ impl Enveloper {
         let d_tan_y_dt = (dzf - dzr) / spacing * speed;
         let env = Envelope {
             height,
-            beta_y: tan_y.atan(),
-            beta_x: tan_x.atan(),
+            beta_y: atan_or_zero(tan_y),
+            beta_x: atan_or_zero(tan_x),
             d_beta_y_dt: d_tan_y_dt / (1.0 + tan_y * tan_y),
             curvature: parabola * inv_nw / (spacing * spacing),
-            twist: if self.rows_yy > 0.0 {
-                (yf - yr) / (spacing * self.rows_yy)
-            } else {
-                0.0
-            },
             spacing,
             travel: self.travel,
         };
@@ -528,6 +578,29 @@ fn parabola_weights(n: usize) -> Vec<f64> {
     let mean = xi2.iter().sum::<f64>() / n as f64;
     let den: f64 = xi2.iter().map(|v| (v - mean).powi(2)).sum();
     xi2.iter().map(|v| 2.0 * (v - mean) / den).collect()
+}
+
+/// The road samples within a node's reach are all `height`: every row's cam height is
+/// `height`, and `sum`, `moment` are that node's row sum and y-moment (zero).
+#[derive(Debug, Clone, Copy)]
+struct Level {
+    height: f64,
+    sum: f64,
+    moment: f64,
+}
+
+/// Σ_j y_j·z_j over the rows, summed in antisymmetric pairs (y_(nw−1−j) = −y_j; the
+/// middle row of an odd count is at y = 0): exactly zero when every z_j is equal.
+#[inline]
+fn row_moment(rows_y: &[f64], z: &[f64]) -> f64 {
+    let nw = z.len();
+    (0..nw / 2).fold(0.0, |m, j| m + rows_y[nw - 1 - j] * (z[nw - 1 - j] - z[j]))
+}
+
+/// atan(t), without the libm call on a level road (t = 0 exactly).
+#[inline]
+fn atan_or_zero(t: f64) -> f64 {
+    if t == 0.0 { 0.0 } else { t.atan() }
 }
 
 /// `floor(u)` as an index, without a libm call.
