@@ -119,7 +119,8 @@ fn atan_ratio(p: V, q: V) -> V {
     let hi = (big & pi4) + (mid & pi4);
     let lo = hi * splat(PI_LO_RATIO);
     let u = t * t;
-    hi + (lo + (t + t * u * estrin11(&ATAN_P, u)))
+    // t + lo while the polynomial runs: one addition less after it.
+    hi + ((t + lo) + t * u * estrin11(&ATAN_P, u))
 }
 
 /// Arc tangent [rad], in [−π/2, π/2].
