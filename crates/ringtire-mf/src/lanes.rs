@@ -5,11 +5,11 @@
 //! each waits for the one before, and they took three quarters of the evaluation. Most of
 //! the chains are independent of each other (Fx0, Fy0, the weights Gxα, Gyκ, the trail), so
 //! the evaluation gathers them into lanes and takes each step of every chain at once. The
-//! functions here are branch-free within a lane (selects, no early return), so the loops
-//! over the lanes vectorise and their dependency chains overlap.
+//! functions here are branch-free within a lane (masks and selects, no early return), so the
+//! loops over the lanes vectorise and their dependency chains overlap.
 //!
-//! Accuracy about 1 ulp: within 1e-16 + 2.3e-16·|f| of `f64`'s (tan within 2 ulp), tested
-//! on dense grids below. Method: textbook argument reduction, then polynomial kernels fitted
+//! Accuracy about 1 ulp: within 1e-16 + 2.3e-16·|f| of `f64`'s (atan(√(tan² x + r)) within
+//! 2 ulp of its composition in `f64`), tested on dense grids below. Method: textbook argument reduction, then polynomial kernels fitted
 //! (near-minimax Chebyshev, 60 digits) by `tools/fit_lanes.py`; its output, with the f64
 //! check of each kernel, is `tools/fit_lanes.out`.
 //! - atan: |x| > tan(3π/8): π/2 − atan(1/|x|); |x| > tan(π/8): π/4 + atan((|x|−1)/(|x|+1));
@@ -17,6 +17,8 @@
 //! - sin, cos: x = kπ/2 + r with |r| ≤ π/4 (π/2 in three parts, Cody–Waite, exact products
 //!   for |k| < 2²⁰), then sin r = r + r³ S(r²), cos r = 1 − r²/2 + r⁴ C(r²) and the quadrant
 //!   k mod 4. Lanes beyond |x| = 10⁵ (never in the Magic Formula) are redone by `f64`.
+//! - atan(√(tan² x + r)) (the equivalent slip angles): tan x = n/d from the sine and cosine
+//!   kernels, then atan(√(n² + r d²)/|d|) by the atan kernel's ranges applied to the ratio.
 
 use std::f64::consts::{FRAC_2_PI, FRAC_PI_4};
 
