@@ -64,6 +64,9 @@ pub struct Rig<T: Tire> {
     /// Contact half-length and half-width of the last tyre evaluation [m] (the estimate
     /// of the patch at the end of the last step that the road contact is given).
     patch: Cell<(f64, f64)>,
+    /// The schedule pieces last asked for, and the times [from, until) they hold over
+    /// (until the next schedule row).
+    pieces: Cell<(f64, f64, Drive)>,
     /// The end plane of the last [`Rig::step_on`], the start plane of the next one while
     /// nothing else has moved the rig or replaced the plane since.
     carried_plane: Option<EffectivePlane>,
@@ -81,6 +84,9 @@ pub struct Rig<T: Tire> {
 struct RigSystem<'a, T: Tire> {
     rig: &'a Rig<T>,
     drive: &'a Drive,
+    /// Sign of the spin the brake opposes over the interval (its direction is held so
+    /// that the brake torque is smooth within a step; a reversal ends the interval).
+    slip: f64,
 }
 
 /// The effective road plane over one step [t0, t0 + h]: its values at the start, the
@@ -204,6 +210,7 @@ impl<T: Tire> Rig<T> {
         let spin_inertia = config.rim_inertia_kgm2 + tire.rim_share().i_polar;
         let pressure = config.pressure_bar.map(|b| b * 1e5).unwrap_or(0.0);
         let n = T::State::LEN + RIG_STATES;
+        let pieces = Cell::new((0.0, f64::NEG_INFINITY, Drive::from(&config, &support, 0.0)));
         let mut rig = Self {
             tire,
             config,
@@ -212,6 +219,7 @@ impl<T: Tire> Rig<T> {
             pressure,
             plane: PlanePath::held(plane),
             patch: Cell::new((0.0, 0.0)),
+            pieces,
             carried_plane: None,
             state: vec![0.0; n],
             saved: vec![0.0; n],
@@ -226,7 +234,17 @@ impl<T: Tire> Rig<T> {
 
     /// The schedule pieces that hold from `t` on.
     fn drive(&self, t: f64) -> Drive {
-        Drive::from(&self.config, &self.support, t)
+        let (from, until, pieces) = self.pieces.get();
+        if from <= t && t < until {
+            return pieces;
+        }
+        let pieces = Drive::from(&self.config, &self.support, t);
+        let until = self
+            .schedules()
+            .filter_map(|s| s.breakpoint_in(t, f64::INFINITY))
+            .fold(f64::INFINITY, f64::min);
+        self.pieces.set((t, until, pieces));
+        pieces
     }
 
     fn input_at(&self, t: f64, omega: f64, z: f64, vz: f64, x: f64) -> TireInput {
@@ -418,7 +436,7 @@ impl<T: Tire> Rig<T> {
         loop {
             let (a, b) = (self.time + snap, end - snap);
             let row = self
-                .schedule_rows()
+                .schedules()
                 .filter_map(|s| s.breakpoint_in(a, b))
                 .reduce(f64::min);
             let to = row.unwrap_or(end);
@@ -432,7 +450,7 @@ impl<T: Tire> Rig<T> {
     }
 
     /// Every schedule the rig reads.
-    fn schedule_rows(&self) -> impl Iterator<Item = &Schedule> {
+    fn schedules(&self) -> impl Iterator<Item = &Schedule> {
         let c = &self.config;
         let support = match &self.support {
             AxleSupport::Load(s) | AxleSupport::Height(s) => s,
@@ -456,25 +474,30 @@ impl<T: Tire> Rig<T> {
         let n = T::State::LEN;
         let t0 = self.time;
         let drive = self.drive(0.5 * (t0 + to));
-        let braking = self.config.spin == Spin::Free && drive.brake_nm.at(t0) > 0.0;
+        let mut slip = 0.0;
         if self.config.spin == Spin::Free {
-            self.hold_or_release(&drive, t0);
+            slip = self.hold_or_release(&drive, t0);
         }
-        let watch = braking && !self.locked && self.state[n] != 0.0;
+        let watch = slip != 0.0 && !self.locked && drive.brake_nm.at(t0) > 0.0;
         if watch {
             self.saved.copy_from_slice(&self.state);
         }
-        self.rk4(&drive, t0, to);
+        self.rk4(&drive, slip, t0, to);
         if !self.finite_or_reset() {
             return false;
         }
-        let (before, after) = (self.saved[n], self.state[n]);
-        if watch && (after == 0.0 || after.signum() != before.signum()) {
-            let at = self.locate_stop(&drive, t0, to);
+        if watch && self.state[n] * slip <= 0.0 {
+            // The brake stopped the rim within the interval: lock it there (or, released
+            // from rest, where it came back to rest: at the interval's end).
+            let at = if self.saved[n] == 0.0 {
+                to
+            } else {
+                self.locate_stop(&drive, slip, t0, to)
+            };
             self.state[n] = 0.0;
-            self.hold_or_release(&drive, at);
+            let slip = self.hold_or_release(&drive, at);
             if to > at {
-                self.rk4(&drive, at, to);
+                self.rk4(&drive, slip, at, to);
                 if !self.finite_or_reset() {
                     return false;
                 }
@@ -484,20 +507,26 @@ impl<T: Tire> Rig<T> {
         true
     }
 
-    /// One RK4 step from `t0` to `t1` with the schedule pieces `drive`.
-    fn rk4(&mut self, drive: &Drive, t0: f64, t1: f64) {
+    /// One RK4 step from `t0` to `t1` with the schedule pieces `drive`, the brake opposing
+    /// a spin of sign `slip`.
+    fn rk4(&mut self, drive: &Drive, slip: f64, t0: f64, t1: f64) {
         let mut y = std::mem::take(&mut self.state);
         let mut integrator = std::mem::replace(&mut self.integrator, Rk4::new(0));
-        let system = RigSystem { rig: self, drive };
+        let system = RigSystem {
+            rig: self,
+            drive,
+            slip,
+        };
         integrator.step(&system, t0, t1 - t0, &mut y);
         self.integrator = integrator;
         self.state = y;
     }
 
     /// The spin reached zero between `t0` (state in `saved`) and `t1`: find when by regula
-    /// falsi on Ω (each pass one RK4 step from the bracket's start), leave the state at
-    /// that instant and return it.
-    fn locate_stop(&mut self, drive: &Drive, t0: f64, t1: f64) -> f64 {
+    /// falsi on Ω (each pass one RK4 step from the bracket's start; the brake keeps its
+    /// direction, so Ω is smooth through zero), leave the state at that instant and
+    /// return it.
+    fn locate_stop(&mut self, drive: &Drive, slip: f64, t0: f64, t1: f64) -> f64 {
         let n = T::State::LEN;
         let (mut lo, mut hi) = (t0, t1);
         let (mut w_lo, mut w_hi) = (self.saved[n], self.state[n]);
@@ -505,9 +534,9 @@ impl<T: Tire> Rig<T> {
         for _ in 0..LOCK_SEARCH_PASSES {
             at = lo + (hi - lo) * w_lo / (w_lo - w_hi);
             self.state.copy_from_slice(&self.saved);
-            self.rk4(drive, lo, at);
+            self.rk4(drive, slip, lo, at);
             let w = self.state[n];
-            if w != 0.0 && w.signum() == w_lo.signum() {
+            if w * slip > 0.0 {
                 // Not yet at rest: the stop is later; continue from here.
                 (lo, w_lo) = (at, w);
                 self.saved.copy_from_slice(&self.state);
@@ -518,17 +547,19 @@ impl<T: Tire> Rig<T> {
         at
     }
 
-    /// At time `t` with the spin at zero or locked: lock the rim while the torque that
-    /// holds it at rest is within the brake's capacity, release it otherwise.
-    fn hold_or_release(&mut self, drive: &Drive, t: f64) {
+    /// The sign of the spin that the brake opposes from time `t` on. A spinning rim
+    /// slips in its own direction. A rim at rest or locked is locked while the torque that
+    /// holds it at rest is within the brake's capacity, and otherwise released to turn
+    /// the way that torque drives it (0 without a brake: no brake torque).
+    fn hold_or_release(&mut self, drive: &Drive, t: f64) -> f64 {
         let n = T::State::LEN;
         if !(self.locked || self.state[n] == 0.0) {
-            return;
+            return self.state[n].signum();
         }
         let capacity = drive.brake_nm.at(t);
         if capacity <= 0.0 {
             self.locked = false;
-            return;
+            return 0.0;
         }
         self.state[n] = 0.0;
         self.locked = true;
@@ -537,7 +568,9 @@ impl<T: Tire> Rig<T> {
             .tire
             .evaluate(&T::State::unpack(&self.state[..n]), &input)
             .1;
-        self.locked = Self::spin_torque(drive, t, &input, &out).abs() <= capacity;
+        let holding = Self::spin_torque(drive, t, &input, &out);
+        self.locked = holding.abs() <= capacity;
+        if self.locked { 0.0 } else { holding.signum() }
     }
 
     /// False (after resetting to rest, with a warning) when the state is not finite.
@@ -617,9 +650,11 @@ impl<T: Tire> Rig<T> {
     /// Time derivative of a packed state at the current time and plane.
     pub fn derivative_of(&self, y: &[f64], dy: &mut [f64]) {
         let drive = self.drive(self.time);
+        let n = T::State::LEN;
         RigSystem {
             rig: self,
             drive: &drive,
+            slip: y[n].signum() * f64::from(y[n] != 0.0),
         }
         .derivative(self.time, y, dy);
     }
@@ -742,8 +777,7 @@ impl<T: Tire> System for RigSystem<'_, T> {
             Spin::Driven => 0.0,
             Spin::Free if rig.locked => 0.0,
             Spin::Free => {
-                let omega = y[n];
-                let brake = d.brake_nm.at(t) * -omega.signum() * f64::from(omega != 0.0);
+                let brake = -d.brake_nm.at(t) * self.slip;
                 (Rig::<T>::spin_torque(d, t, &input, &out) + brake) / rig.spin_inertia
             }
         };
