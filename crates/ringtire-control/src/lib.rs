@@ -1,4 +1,5 @@
-//! Controllers for the vehicle: a speed controller and a constant-radius path follower.
+//! Controllers for the vehicle: a speed controller, a constant-radius path follower and a
+//! slip-threshold ABS.
 //!
 //! Controllers see measurements ([`Measurements`]), never the vehicle. They are
 //! discrete-time: each has its own sample period and holds its output between samples
@@ -6,9 +7,11 @@
 //! when a sample instant has passed.
 #![warn(missing_docs)]
 
+pub mod abs;
 pub mod path;
 pub mod speed;
 
+pub use abs::{AbsConfig, AbsMode, SlipThresholdAbs};
 pub use path::CircleFollower;
 pub use speed::{SpeedCommand, SpeedController};
 

@@ -205,3 +205,34 @@ fn the_straight_brake_scenario_stops_and_reports_its_distance() {
     );
     assert!(dir.join("out/report.html").exists());
 }
+
+/// The shipped ABS stop (`scenarios/straight_brake_abs.toml`) is at least 10 % shorter
+/// than the same stop with locked wheels (`straight_brake.toml`; the tire's peak friction
+/// is 1.4 times its sliding friction), and a bad ABS value is an error naming its key.
+#[test]
+fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
+    let dir = scratch("abs");
+    let distance = |name: &str| {
+        let s = run_scenario(
+            &root().join(format!("scenarios/{name}.toml")),
+            &dir.join(name),
+        )
+        .unwrap();
+        s.metrics["braking_distance_m"].as_f64().unwrap()
+    };
+    let (locked, abs) = (distance("straight_brake"), distance("straight_brake_abs"));
+    println!("locked {locked:.2} m, ABS {abs:.2} m");
+    assert!(abs < 0.9 * locked, "ABS {abs} m against locked {locked} m");
+
+    let text = std::fs::read_to_string(root().join("scenarios/straight_brake_abs.toml"))
+        .unwrap()
+        .replace("abs = {}", "abs = { dump_slip = 1.5 }")
+        .replace("../data/", &format!("{}/data/", root().display()));
+    let file = dir.join("bad_abs.toml");
+    std::fs::write(&file, text).unwrap();
+    let msg = run_scenario(&file, &dir.join("bad"))
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("maneuver.abs.dump_slip"), "{msg}");
+    assert!(!dir.join("bad").exists());
+}

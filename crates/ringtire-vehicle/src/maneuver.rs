@@ -3,16 +3,19 @@
 //!
 //! Open-loop inputs: steering-wheel step (with a ramp), table, sine; brake pressure step
 //! or table. Closed loop: a speed controller (hold the initial speed, a target, or a
-//! constant-acceleration ramp) and, for the ISO 4138 steady-state circle, a constant-radius
-//! path follower (`ringtire_control`). Controllers are sampled with their own period and
-//! hold their output in between (zero-order hold).
+//! constant-acceleration ramp), for the ISO 4138 steady-state circle a constant-radius
+//! path follower, and a slip-threshold ABS on the brake pressure (`ringtire_control`).
+//! Controllers are sampled with their own period and hold their output in between
+//! (zero-order hold).
 
 use crate::VehicleParams;
 use crate::error::VehicleError;
 use crate::steering::overall_ratio;
 use crate::table::Table;
 use crate::vehicle::Controls;
-use ringtire_control::{CircleFollower, Measurements, SpeedController};
+use ringtire_control::{
+    AbsConfig, CircleFollower, Measurements, SlipThresholdAbs, SpeedController,
+};
 use serde::Deserialize;
 use std::path::PathBuf;
 
@@ -133,6 +136,10 @@ pub struct ManeuverConfig {
     pub controller_period_s: f64,
     /// End the run once the vehicle has come to rest (braking tests).
     pub stop_when_stopped: bool,
+    /// Slip-threshold ABS on the brake pressure (`abs = {}` for the defaults of
+    /// `ringtire_control::AbsConfig`); absent: no ABS, the wheels may lock.
+    #[serde(default)]
+    pub abs: Option<AbsConfig>,
 }
 
 enum Steering {
@@ -155,7 +162,11 @@ pub struct Maneuver {
     initial_speed: f64,
     stop_when_stopped: bool,
     brake_started: bool,
+    abs: Option<SlipThresholdAbs>,
 }
+
+/// Rolling radius the ABS starts from when the run starts too slowly to learn it [m].
+const DEFAULT_ROLLING_RADIUS: f64 = 0.3;
 
 /// A step from 0 to `value` starting at `start` with a linear ramp of `ramp` [s].
 fn step_table(key: &str, start: f64, ramp: f64, value: f64) -> Result<Table, VehicleError> {
@@ -266,6 +277,9 @@ impl Maneuver {
                 pressure_bar,
             } => linear_table("maneuver.brake.pressure_bar", time_s, pressure_bar, BAR)?,
         };
+        if let Some(a) = &config.abs {
+            check_abs(a)?;
+        }
         Ok(Self {
             steering,
             brake,
@@ -274,6 +288,9 @@ impl Maneuver {
             initial_speed: initial.speed,
             stop_when_stopped: config.stop_when_stopped,
             brake_started: false,
+            abs: config
+                .abs
+                .map(|a| SlipThresholdAbs::new(a, DEFAULT_ROLLING_RADIUS)),
         })
     }
 
@@ -325,10 +342,14 @@ impl Maneuver {
             }
             _ => (0.0, 0.0),
         };
+        let demand = [pressure.max(controller_brake); 4];
         Controls {
             steering_wheel_angle: sw,
             throttle,
-            brake_pressure: [pressure.max(controller_brake); 4],
+            brake_pressure: match &mut self.abs {
+                Some(abs) => abs.update(m, demand),
+                None => demand,
+            },
         }
     }
 
@@ -339,6 +360,53 @@ impl Maneuver {
             && m.speed.abs() < 0.01
             && m.wheel_spin.iter().all(|w| w.abs() < 0.05)
     }
+}
+
+/// The ABS settings are finite, ordered and positive where they must be.
+fn check_abs(a: &AbsConfig) -> Result<(), VehicleError> {
+    let checks = [
+        (
+            "dump_slip",
+            a.dump_slip,
+            a.dump_slip > 0.0 && a.dump_slip < 1.0,
+            "0 < dump_slip < 1",
+        ),
+        (
+            "release_slip",
+            a.release_slip,
+            a.release_slip >= 0.0 && a.release_slip < a.dump_slip,
+            "0 ≤ release_slip < dump_slip",
+        ),
+        (
+            "apply_rate_bar_per_s",
+            a.apply_rate_bar_per_s,
+            a.apply_rate_bar_per_s > 0.0,
+            "> 0",
+        ),
+        (
+            "dump_rate_bar_per_s",
+            a.dump_rate_bar_per_s,
+            a.dump_rate_bar_per_s > 0.0,
+            "> 0",
+        ),
+        (
+            "min_speed_kmh",
+            a.min_speed_kmh,
+            a.min_speed_kmh >= 0.0,
+            "≥ 0",
+        ),
+        ("period_s", a.period_s, a.period_s > 0.0, "> 0"),
+    ];
+    for (key, value, ok, expected) in checks {
+        if !(value.is_finite() && ok) {
+            return Err(VehicleError::BadParameter {
+                key: format!("maneuver.abs.{key}"),
+                value,
+                expected: expected.into(),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// A linear schedule from `time_s` / values (scaled to SI).

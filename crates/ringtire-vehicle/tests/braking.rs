@@ -1,9 +1,11 @@
 //! Straight-line braking: the deceleration never exceeds the friction limit, a locked
-//! wheel stops and stays at rest with no chatter, and the locked-wheel stopping distance
+//! wheel stops and stays at rest with no chatter, the locked-wheel stopping distance
 //! matches v²/(2 μ g) within 3 % (μ: the tire's own sliding friction at the static
-//! loads, κ = −1).
+//! loads, κ = −1), and the slip-threshold ABS keeps the wheels turning and stops between
+//! the peak-friction bound and the locked-wheel distance.
 mod common;
 use common::*;
+use ringtire_control::{AbsConfig, SlipThresholdAbs};
 use ringtire_tire::{Tire, TireInput};
 use ringtire_vehicle::{Controls, GRAVITY, Vehicle};
 
@@ -95,30 +97,33 @@ fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_simple_tire() 
     );
 }
 
+/// Peak braking friction −Fx/Fz of the tire over κ ∈ (0, 1) at the lightest load met in
+/// braking (a rear wheel lifted 4 mm; μ falls with load).
+fn peak_mu<T: Tire>(v: &Vehicle<T>) -> f64 {
+    let input = v.tire_inputs(&flat())[2];
+    let mut best: f64 = 0.0;
+    for k in 1..200 {
+        let omega = input.omega_rim * (1.0 - k as f64 * 0.005);
+        let inp = TireInput {
+            omega_rim: omega,
+            p_EC_E: input.p_EC_E + ringtire_core::Vec3::z() * 0.004,
+            ..input
+        };
+        let c = v
+            .tire()
+            .evaluate(&v.tire().initial_state(&inp), &inp)
+            .1
+            .contact;
+        best = best.max(-c.fx / c.fz);
+    }
+    best
+}
+
 #[test]
 fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_mf_tire() {
     let v = vehicle_at(mf_tire(), 100.0 / 3.6);
     let mu = locked_mu(&v);
-    // Peak friction of this tire at the lightest load met in braking (μ falls with load).
-    let peak = {
-        let input = v.tire_inputs(&flat())[2];
-        let mut best: f64 = 0.0;
-        for k in 1..200 {
-            let omega = input.omega_rim * (1.0 - k as f64 * 0.005);
-            let inp = TireInput {
-                omega_rim: omega,
-                p_EC_E: input.p_EC_E + ringtire_core::Vec3::z() * 0.004,
-                ..input
-            };
-            let c = v
-                .tire()
-                .evaluate(&v.tire().initial_state(&inp), &inp)
-                .1
-                .contact;
-            best = best.max(-c.fx / c.fz);
-        }
-        best
-    };
+    let peak = peak_mu(&v);
     let s = brake_to_rest(v);
     println!("MF tire: mu_lock {mu:.4}, peak {peak:.3}");
     s.check_distance("MF tire", mu);
@@ -162,4 +167,70 @@ fn a_braked_wheel_stops_and_stays_at_rest_without_chatter() {
         m.position[0] - x0
     );
     assert!(m.speed.abs() < 1e-4, "residual speed {}", m.speed);
+}
+
+/// Distance from the brake onset to rest with a 150 bar demand reached in 0.15 s (a fast
+/// pedal, as in `scenarios/straight_brake*.toml`) at 1 ms steps, with or without the
+/// ABS, and the highest speed at which any wheel was locked (slip > 0.6).
+fn abs_stop<T: Tire>(mut v: Vehicle<T>, abs: Option<SlipThresholdAbs>) -> (f64, f64) {
+    let mut abs = abs;
+    let x0 = v.measurements().position[0];
+    let mut lock_speed: f64 = 0.0;
+    for _ in 0..20_000 {
+        let m = v.measurements();
+        let demand = [15e6 * (m.time / 0.15).min(1.0); 4];
+        let pressure = match &mut abs {
+            Some(a) => a.update(&m, demand),
+            None => demand,
+        };
+        let c = Controls {
+            brake_pressure: pressure,
+            ..Controls::default()
+        };
+        v.step(0.001, &c, &flat()).unwrap();
+        let m = v.measurements();
+        let slips: Vec<f64> = v.tire_outputs().iter().map(|o| o.contact.kappa).collect();
+        if slips.iter().any(|k| *k < -0.6) {
+            lock_speed = lock_speed.max(m.speed);
+        }
+        if m.speed < 0.02 {
+            return (m.position[0] - x0, lock_speed);
+        }
+    }
+    panic!("did not stop");
+}
+
+/// The slip-threshold ABS (defaults) from 100 km/h with the MF tire: no wheel locks above
+/// 30 km/h; the stop is longer than the bound v²/(2 μ_peak g) of the tire's highest peak
+/// friction (no brake can beat it) and at least 10 % shorter than with locked wheels
+/// (this tire's peak friction is 1.4 times its sliding friction, and an ABS that keeps the
+/// slip around the peak must use much of it).
+#[test]
+fn the_abs_keeps_the_wheels_turning_and_stops_between_peak_and_locked_friction() {
+    let v0 = 100.0 / 3.6;
+    let v = vehicle_at(mf_tire(), v0);
+    let peak = peak_mu(&v);
+    let radius = v0 / v.measurements().wheel_spin[0];
+    let (locked, _) = abs_stop(vehicle_at(mf_tire(), v0), None);
+    let abs = SlipThresholdAbs::new(AbsConfig::default(), radius);
+    let (with_abs, lock_speed) = abs_stop(v, Some(abs));
+    let bound = v0 * v0 / (2.0 * peak * GRAVITY);
+    println!(
+        "ABS stop {with_abs:.2} m, locked {locked:.2} m, peak-friction bound {bound:.2} m \
+         (μ_peak {peak:.3}), wheels locked up to {:.1} km/h",
+        lock_speed * 3.6
+    );
+    assert!(
+        lock_speed < 30.0 / 3.6,
+        "a wheel locked at {} km/h",
+        lock_speed * 3.6
+    );
+    assert!(
+        with_abs > bound,
+        "{with_abs} m beats the friction bound {bound} m"
+    );
+    assert!(
+        with_abs < 0.9 * locked,
+        "ABS {with_abs} m against locked {locked} m"
+    );
 }
