@@ -343,10 +343,8 @@ impl Enveloper {
             for f in range {
                 let i = f.div_euclid(m);
                 let t = f.rem_euclid(m) as f64 / m as f64;
-                for j in 0..self.params.n_width {
-                    let (a, b) = (self.samples.get(i, j), self.samples.get(i + 1, j));
-                    self.fine.set(f, j, a + t * (b - a));
-                }
+                let (z0, z1) = (self.samples.slot(i), self.samples.slot(i + 1));
+                self.fine.set_rows(f, |j| z0[j] + t * (z1[j] - z0[j]));
             }
         }
         for range in self.nodes.cover(n_lo..n_hi) {

@@ -46,6 +46,14 @@ impl Window {
         (index as usize & self.mask) * self.width
     }
 
+    /// The values at `index` (which must lie in the window).
+    #[inline]
+    pub(crate) fn slot(&self, index: i64) -> &[f64] {
+        debug_assert!((self.lo..self.hi).contains(&index));
+        let o = self.offset(index);
+        &self.data[o..o + self.width]
+    }
+
     /// The values at `index`, to fill it.
     #[inline]
     pub(crate) fn slot_mut(&mut self, index: i64) -> &mut [f64] {
@@ -92,7 +100,6 @@ impl Window {
 #[derive(Debug, Clone)]
 pub(crate) struct Runs {
     window: Window,
-    rows: usize,
     data: Vec<f64>,
 }
 
@@ -101,7 +108,7 @@ impl Runs {
     pub(crate) fn new(capacity: usize, rows: usize) -> Self {
         let window = Window::new(capacity, 0);
         let data = vec![0.0; 2 * window.capacity() * rows];
-        Self { window, rows, data }
+        Self { window, data }
     }
 
     /// Number of indices the window can hold.
@@ -119,14 +126,16 @@ impl Runs {
         self.window.cover(need)
     }
 
-    /// Set value `j` at `index`.
+    /// Set every row's value at `index` to `value(j)`.
     #[inline]
-    pub(crate) fn set(&mut self, index: i64, j: usize, value: f64) {
-        debug_assert!(j < self.rows);
+    pub(crate) fn set_rows(&mut self, index: i64, value: impl Fn(usize) -> f64) {
         let cap = self.capacity();
-        let o = 2 * cap * j + (index as usize & (cap - 1));
-        self.data[o] = value;
-        self.data[o + cap] = value;
+        let o = index as usize & (cap - 1);
+        for (j, row) in self.data.chunks_exact_mut(2 * cap).enumerate() {
+            let v = value(j);
+            row[o] = v;
+            row[o + cap] = v;
+        }
     }
 
     /// Values `j` at the `len` indices from `start` (all in the window), contiguous.
@@ -170,8 +179,7 @@ mod tests {
         let mut r = Runs::new(8, 2);
         assert_eq!(r.cover(-3..5), [-3..5, 0..0]);
         for i in -3..5 {
-            r.set(i, 0, i as f64);
-            r.set(i, 1, -i as f64);
+            r.set_rows(i, |j| if j == 0 { i as f64 } else { -i as f64 });
         }
         assert_eq!(
             r.run(-3, 8, 0),
@@ -179,8 +187,7 @@ mod tests {
         );
         assert_eq!(r.cover(2..10), [0..0, 5..10]);
         for i in 5..10 {
-            r.set(i, 0, i as f64);
-            r.set(i, 1, -i as f64);
+            r.set_rows(i, |j| if j == 0 { i as f64 } else { -i as f64 });
         }
         assert_eq!(r.run(3, 7, 1), &[-3.0, -4.0, -5.0, -6.0, -7.0, -8.0, -9.0]);
         assert_eq!(r.run(9, 1, 0), &[9.0]);
