@@ -67,9 +67,10 @@ impl Recording {
     }
 
     /// Append `delta.<name>` = this − `baseline` for each channel named in `names`
-    /// (both recordings on the same time base). Unknown names are returned as an error.
+    /// (both recordings on the same time base; with no names, any two recordings).
+    /// Unknown names are returned as an error.
     pub fn add_deltas(&mut self, baseline: &Recording, names: &[String]) -> Result<(), String> {
-        if baseline.len() != self.len() {
+        if !names.is_empty() && baseline.len() != self.len() {
             return Err(format!(
                 "baseline has {} samples, the run {}",
                 baseline.len(),
