@@ -14,8 +14,8 @@
 //! check of each kernel, is `tools/fit_lanes.out`.
 //! - atan: |x| > tan(3π/8): π/2 − atan(1/|x|); |x| > tan(π/8): π/4 + atan((|x|−1)/(|x|+1));
 //!   then atan t = t + t³ P(t²) on |t| ≤ tan(π/8).
-//! - sin, cos: x = kπ/2 + r with |r| ≤ π/4 (π/2 in three parts, Cody–Waite, exact products
-//!   for |k| < 2²⁰), then sin r = r + r³ S(r²), cos r = 1 − r²/2 + r⁴ C(r²) and the quadrant
+//! - sin, cos: x = kπ/2 + r with |r| ≤ π/4 (π/2 in two parts, Cody–Waite, the leading
+//!   product exact for |k| < 2²⁰), then sin r = r + r³ S(r²), cos r = 1 − r²/2 + r⁴ C(r²) and the quadrant
 //!   k mod 4. Lanes beyond |x| = 10⁵ (never in the Magic Formula) are redone by `f64`.
 //! - atan(√(tan² x + r)) (the equivalent slip angles): tan x = n/d from the sine and cosine
 //!   kernels, then atan(√(n² + r d²)/|d|) by the atan kernel's ranges applied to the ratio.
@@ -54,17 +54,17 @@ const COS_P: [f64; 6] = [
     2.08761462684032e-09,
     -1.1382632425521717e-11,
 ];
-/// π/2 = PIO2_1 + PIO2_2 + PIO2_3 (33-bit leading parts).
+/// π/2 = PIO2_1 + PIO2_2 within 3.6e-27 (PIO2_1: 33 bits, so k·PIO2_1 is exact for
+/// |k| < 2²⁰; r is then within 1e-21 for |x| ≤ [`REDUCE_MAX`]).
 const PIO2_1: f64 = 1.5707963267341256;
-const PIO2_2: f64 = 6.077100506303966e-11;
-const PIO2_3: f64 = 2.0222662487959506e-21;
+const PIO2_2: f64 = 6.077100506506192e-11;
 /// Low part of π/4 (the f64 constant is rounded down by it), as a ratio to it: times π/4 or
 /// π/2 (twice as much) it gives the low parts exactly.
 const PI_LO_RATIO: f64 = 3.8981718325193755e-17;
 /// tan(3π/8) = 1 + √2 and tan(π/8) = √2 − 1.
 const TAN_3PI_8: f64 = 2.414213562373095;
 const TAN_PI_8: f64 = 0.41421356237309503;
-/// Largest |x| reduced here (k·PIO2_1, k·PIO2_2 exact for |k| < 2²⁰).
+/// Largest |x| reduced here (k·PIO2_1 exact for |k| < 2²⁰).
 const REDUCE_MAX: f64 = 1e5;
 /// 1.5·2⁵²: adding and subtracting it rounds |y| < 2⁵¹ to the nearest integer, whose low
 /// bits are then the low bits of the sum (no float→int→float round trip).
@@ -137,7 +137,7 @@ fn atan_v(x: V) -> V {
 fn reduce(x: V) -> (V, u64x4) {
     let shifted = x * splat(FRAC_2_PI) + splat(ROUND);
     let kf = shifted - splat(ROUND);
-    let r = (x - kf * splat(PIO2_1)) - (kf * splat(PIO2_2) + kf * splat(PIO2_3));
+    let r = (x - kf * splat(PIO2_1)) - kf * splat(PIO2_2);
     (r, shifted.to_bits() & u64x4::splat(3))
 }
 

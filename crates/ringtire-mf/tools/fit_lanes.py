@@ -69,16 +69,12 @@ print(f"// sin kernel on (0, pi/4]: max abs error vs mpmath {e:.2e}")
 e = max(abs(float(mp.cos(r)) - (1 - r * r / 2 + r ** 4 * estrin(out["COS"], r * r))) for r in grid)
 print(f"// cos kernel on (0, pi/4]: max abs error vs mpmath {e:.2e}")
 
-# pi/2 split for the Cody-Waite reduction: 33-bit leading parts, so k*P1 and k*P2 are exact
-# for |k| < 2^20.
+# pi/2 split for the Cody-Waite reduction: a 33-bit leading part, so k*P1 is exact for
+# |k| < 2^20, and the rest rounded to f64 (|k*(P1 + P2) - k*pi/2| < 2^20 * 3.6e-27).
 x = mp.pi / 2
-parts = []
-for _ in range(2):
-    m, ex = mp.frexp(x)
-    p = mp.ldexp(mp.floor(mp.ldexp(m, 33)), ex - 33)
-    parts.append(float(p))
-    x -= p
-parts.append(float(x))
-print("// pi/2 = P1 + P2 + P3")
-for i, p in enumerate(parts, 1):
-    print(f"const PIO2_{i}: f64 = {p!r};")
+m, ex = mp.frexp(x)
+p1 = mp.ldexp(mp.floor(mp.ldexp(m, 33)), ex - 33)
+p2 = float(x - p1)
+print(f"// pi/2 = P1 + P2 within {float(abs(x - p1 - p2)):.2e}")
+print(f"const PIO2_1: f64 = {float(p1)!r};")
+print(f"const PIO2_2: f64 = {p2!r};")
