@@ -218,7 +218,11 @@ mod tests {
 
     #[test]
     fn rules_dump_hold_apply_and_hand_over_below_the_cut_out_speed() {
-        let c = AbsConfig::default();
+        // The slip rules alone first: the wheel-deceleration rule off.
+        let c = AbsConfig {
+            hold_decel_mps2: 1e9,
+            ..AbsConfig::default()
+        };
         let mut abs = SlipThresholdAbs::new(c, 0.3);
         let demand = [100.0 * BAR; 4];
         let r = 0.31;
@@ -253,12 +257,34 @@ mod tests {
             demand,
         );
         assert_eq!(abs.modes()[0], AbsMode::Apply);
-        assert!((p[0] - dumped - 1000.0 * BAR * 0.005).abs() < 1e-6);
+        assert!((p[0] - dumped - 500.0 * BAR * 0.005).abs() < 1e-6);
         // Below 5 km/h the driver's pressure passes whatever the slip.
         let p = abs.update(&measurements(0.030, 1.0, [0.0; 4]), demand);
         assert_eq!(p, demand);
         // Between samples the held command is returned, never above the demand.
         let p = abs.update(&measurements(0.031, 20.0, [0.0; 4]), [50.0 * BAR; 4]);
         assert_eq!(p, [50.0 * BAR; 4]);
+    }
+
+    #[test]
+    fn a_wheel_decelerating_faster_than_the_car_can_is_held_before_it_slips() {
+        let mut abs = SlipThresholdAbs::new(AbsConfig::default(), 0.3);
+        let (v, r) = (20.0, 0.3);
+        abs.update(&measurements(0.0, v, [v / r; 4]), [0.0; 4]);
+        // 60 bar demanded, the wheels still rolling freely.
+        let p = abs.update(&measurements(0.005, v, [v / r; 4]), [60.0 * BAR; 4]);
+        assert_eq!(abs.modes(), [AbsMode::Open; 4]);
+        // FL's rim slows by 0.08 m/s in 5 ms (1.6 g; its slip only 0.4 %): held at 60 bar
+        // although 100 bar are demanded; the others (0.6 g) follow the demand.
+        let spin = [
+            0.996 * v / r,
+            0.9985 * v / r,
+            0.9985 * v / r,
+            0.9985 * v / r,
+        ];
+        let q = abs.update(&measurements(0.010, v, spin), [100.0 * BAR; 4]);
+        assert_eq!(abs.modes()[0], AbsMode::Hold);
+        assert_eq!(q[0], p[0]);
+        assert_eq!(q[1], 100.0 * BAR);
     }
 }
