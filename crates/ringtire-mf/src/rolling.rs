@@ -35,7 +35,7 @@ pub(crate) fn my(c: &Coefficients, f: &Scaled, version: MfVersion, s: &Condition
         -R0 * Fz0
             * c.scaling.lmy
             * (base + (r.qsy5 + r.qsy6 * fzn) * gamma * gamma)
-            * (fzn.powf(r.qsy7) * pow_unless_one(p * f.inv_nompres, r.qsy8)) // (A48)
+            * (pow_exp_ln(fzn, r.qsy7) * pow_unless_one(p * f.inv_nompres, r.qsy8)) // (A48)
     };
     if vx < 0.0 {
         my = -my;
@@ -50,6 +50,14 @@ pub(crate) fn my(c: &Coefficients, f: &Scaled, version: MfVersion, s: &Condition
         my = -my;
     }
     my
+}
+
+/// x^y for x ≥ 0 as e^(y·ln x), with x^0 = 1 as `powf`: 30 instructions fewer than glibc's
+/// `powf` (+0.5–1 % evaluations/s), within (1 + 2|y·ln x|) ulp instead of 0.5: 15 ulp at
+/// worst for loads from 10⁻³ to 10 times FNOMIN with |QSY7| ≤ 1.
+#[inline]
+fn pow_exp_ln(x: f64, y: f64) -> f64 {
+    if y == 0.0 { 1.0 } else { (y * x.ln()).exp() }
 }
 
 /// x^y, with the common x = 1 (nominal pressure) answered without `powf`.
