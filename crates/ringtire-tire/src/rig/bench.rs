@@ -15,13 +15,17 @@ pub(crate) fn bench_mf() -> MagicFormula {
     MagicFormula::from_tir_str(BENCH_TIR, "TNO_car205_60R15.tir").expect("embedded file parses")
 }
 
-/// The integrator step the rig is timed at (and recommended at): RK4, 1 ms [s].
-pub const RECOMMENDED_STEP_S: f64 = 1e-3;
+/// The integrator step the flat rig is timed at (and recommended at): RK4, 1.9 ms [s].
+/// Halving it changes the forces after a brake-torque step by 0.43 % RMS (limit 0.5 %);
+/// stable while the stiffest eigenvalue (slip lags and residual relaxation, growing with
+/// |Vx|/σc) stays within 2.78/h: to about 140 km/h at 1000 N, beyond 200 km/h at 4000 N
+/// (`docs/rigid-ring.md` §5). Uneven roads: `envelope::bench::STEP_S`.
+pub const RECOMMENDED_STEP_S: f64 = 1.9e-3;
 
 /// Real-time factor (simulated time / time spent) of the rigid-ring tyre on the rig, flat
-/// road, 39 km/h, 4000 N, 1° slip angle, wheel spinning freely, RK4 at 1 ms, measured
-/// single-threaded for about 1.5 s of wall time. Time spent is the thread's CPU time
-/// where the OS reports it (Linux), else wall time.
+/// road, 39 km/h, 4000 N, 1° slip angle, wheel spinning freely, RK4 at
+/// [`RECOMMENDED_STEP_S`], measured single-threaded for about 1.5 s of wall time. Time
+/// spent is the thread's CPU time where the OS reports it (Linux), else wall time.
 pub fn rig_flat_rtf() -> f64 {
     let ring = RigidRing::new(bench_mf(), &RingOverrides::default()).expect("ring parameters");
     let config = RigConfig {
