@@ -10,7 +10,7 @@ use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
 
 /// Integration step [s], as in `scenarios/oblique_cleat_39kph.toml`: with the road
 /// input at RK4's stage positions ([`Rig::step_on`]) 1 ms changes every peak-to-peak
-/// value by < 0.3 % against 0.25 ms (test `oblique_cleat_rig_converges_at_one_ms`).
+/// value by < 0.3 % against 0.25 ms (test `oblique_cleat_rig_converges_at_the_bench_step`).
 pub const STEP_S: f64 = 1e-3;
 
 /// Simulated time of one run [s]: settle, cross the cleat at 1 m, ring out.
