@@ -1,5 +1,5 @@
-//! Controllers for the vehicle: a speed controller, a constant-radius path follower and a
-//! slip-threshold ABS.
+//! Controllers for the vehicle: a speed controller, path followers (constant-radius circle,
+//! lane change with preview) and a slip-threshold ABS.
 //!
 //! Controllers see measurements ([`Measurements`]), never the vehicle. They are
 //! discrete-time: each has its own sample period and holds its output between samples
@@ -12,7 +12,7 @@ pub mod path;
 pub mod speed;
 
 pub use abs::{AbsConfig, AbsMode, SlipThresholdAbs};
-pub use path::CircleFollower;
+pub use path::{CircleFollower, LaneChange, LaneChangeFollower};
 pub use speed::{SpeedCommand, SpeedController};
 
 /// What a driver or controller can measure on the vehicle (SI, ISO 8855).

@@ -236,3 +236,39 @@ fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
     assert!(msg.contains("maneuver.abs.dump_slip"), "{msg}");
     assert!(!dir.join("bad").exists());
 }
+
+/// Every scenario shipped in `scenarios/` (what `ringtire paper` runs) runs to its end
+/// without an error and without a non-finite value; the seed's maneuvers keep the car on
+/// the road: the lane change ends within 1 m of the new lane's centre.
+#[test]
+fn every_shipped_scenario_runs() {
+    let dir = scratch("shipped");
+    let mut names: Vec<_> = std::fs::read_dir(root().join("scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 9, "{names:?}");
+    for file in &names {
+        let name = file.file_stem().unwrap().to_string_lossy().into_owned();
+        let out = dir.join(&name);
+        let summary = run_scenario(file, &out).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(summary.simulated_s > 0.0, "{name}");
+        if name == "lane_change_80kph" {
+            let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+            let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+            let y = header.iter().position(|h| *h == "y[m]").unwrap();
+            let last: f64 = csv
+                .lines()
+                .last()
+                .unwrap()
+                .split(',')
+                .nth(y)
+                .unwrap()
+                .parse()
+                .unwrap();
+            assert!((last - 3.5).abs() < 1.0, "lane change ends at y = {last} m");
+        }
+    }
+}

@@ -4,7 +4,8 @@
 //! Open-loop inputs: steering-wheel step (with a ramp), table, sine; brake pressure step
 //! or table. Closed loop: a speed controller (hold the initial speed, a target, or a
 //! constant-acceleration ramp), for the ISO 4138 steady-state circle a constant-radius
-//! path follower, and a slip-threshold ABS on the brake pressure (`ringtire_control`).
+//! path follower, for a lane change a previewing driver, and a slip-threshold ABS on the
+//! brake pressure (`ringtire_control`).
 //! Controllers are sampled with their own period and hold their output in between
 //! (zero-order hold).
 
@@ -14,7 +15,8 @@ use crate::steering::overall_ratio;
 use crate::table::Table;
 use crate::vehicle::Controls;
 use ringtire_control::{
-    AbsConfig, CircleFollower, Measurements, SlipThresholdAbs, SpeedController,
+    AbsConfig, CircleFollower, LaneChange, LaneChangeFollower, Measurements, SlipThresholdAbs,
+    SpeedController,
 };
 use serde::Deserialize;
 use std::path::PathBuf;
@@ -70,6 +72,18 @@ pub enum SteeringInput {
     Circle {
         /// Radius [m].
         radius_m: f64,
+        /// Preview time [s].
+        preview_s: f64,
+    },
+    /// Change lane along the earth x axis by a previewing driver: a half-cosine path from
+    /// y = 0 at `start_m` to `offset_m` (+ = left) at `start_m + length_m`.
+    LaneChange {
+        /// Where the change starts (earth x) [m].
+        start_m: f64,
+        /// Its length along x [m].
+        length_m: f64,
+        /// Lateral offset [m].
+        offset_m: f64,
         /// Preview time [s].
         preview_s: f64,
     },
@@ -151,6 +165,7 @@ enum Steering {
         cycles: f64,
     },
     Circle(CircleFollower),
+    LaneChange(LaneChangeFollower),
 }
 
 /// The maneuver driver: controls from measurements.
@@ -259,6 +274,39 @@ impl Maneuver {
                 f.preview_time = *preview_s;
                 Steering::Circle(f)
             }
+            SteeringInput::LaneChange {
+                start_m,
+                length_m,
+                offset_m,
+                preview_s,
+            } => {
+                let finite = [start_m, length_m, offset_m, preview_s]
+                    .iter()
+                    .all(|v| v.is_finite());
+                if !(finite && *length_m > 0.0 && *preview_s > 0.0) {
+                    return Err(VehicleError::BadParameter {
+                        key: "maneuver.steering".into(),
+                        value: if *length_m > 0.0 {
+                            *preview_s
+                        } else {
+                            *length_m
+                        },
+                        expected: "finite values, length_m > 0 and preview_s > 0".into(),
+                    });
+                }
+                let path = LaneChange {
+                    start: *start_m,
+                    length: *length_m,
+                    offset: *offset_m,
+                };
+                Steering::LaneChange(LaneChangeFollower::new(
+                    path,
+                    *preview_s,
+                    params.mass.wheelbase,
+                    overall_ratio(&params.steering),
+                    period,
+                ))
+            }
         };
         let brake = match &config.brake {
             BrakeInput::None => step_table("maneuver.brake", 0.0, 1.0, 0.0)?,
@@ -313,6 +361,7 @@ impl Maneuver {
                 }
             }
             Steering::Circle(f) => f.update(m),
+            Steering::LaneChange(f) => f.update(m),
         };
         let pressure = linear(&self.brake, t).max(0.0);
         self.brake_started |= pressure > 0.0;
