@@ -11,25 +11,29 @@
 
 use crate::{Measurements, Sampler};
 
-/// The pure-pursuit law with its integral, sampled and held: the part the followers share.
+/// The pure-pursuit law with its feed-forward and integral, sampled and held: the part
+/// the followers share.
 #[derive(Debug, Clone, PartialEq)]
-struct Pursuit {
+pub struct Pursuit {
+    /// Wheelbase used for the feed-forward [m].
+    pub wheelbase: f64,
+    /// Overall steering ratio used for the feed-forward [-].
+    pub steering_ratio: f64,
+    /// Integral gain: steering-wheel rate per curvature error [rad/s per 1/m].
+    pub integral_gain: f64,
     sampler: Sampler,
     integral: f64,
     held: f64,
 }
 
-/// What the feed-forward and the integral need of the car.
-#[derive(Debug, Clone, Copy)]
-struct Gains {
-    wheelbase: f64,
-    steering_ratio: f64,
-    integral_gain: f64,
-}
-
 impl Pursuit {
-    fn new(period: f64) -> Self {
+    /// The law for a car of `wheelbase` [m] and overall `steering_ratio`, sampled every
+    /// `period` [s], with an integral gain of 40 rad/s per 1/m.
+    pub fn new(wheelbase: f64, steering_ratio: f64, period: f64) -> Self {
         Self {
+            wheelbase,
+            steering_ratio,
+            integral_gain: 40.0,
             sampler: Sampler::new(period),
             integral: 0.0,
             held: 0.0,
@@ -38,12 +42,7 @@ impl Pursuit {
 
     /// The steering-wheel angle [rad] toward the point `aim(speed)` = (target, preview
     /// distance) at a sample instant, else the held angle.
-    fn steer(
-        &mut self,
-        m: &Measurements,
-        gains: Gains,
-        aim: impl FnOnce(f64) -> ([f64; 2], f64),
-    ) -> f64 {
+    fn steer(&mut self, m: &Measurements, aim: impl FnOnce(f64) -> ([f64; 2], f64)) -> f64 {
         if !self.sampler.due(m.time) {
             return self.held;
         }
@@ -53,8 +52,8 @@ impl Pursuit {
         let eta = wrap(bearing - m.yaw);
         let curvature = 2.0 * eta.sin() / preview;
         let measured = m.yaw_rate / speed;
-        self.integral += gains.integral_gain * (curvature - measured) * self.sampler.period();
-        self.held = gains.steering_ratio * gains.wheelbase * curvature + self.integral;
+        self.integral += self.integral_gain * (curvature - measured) * self.sampler.period();
+        self.held = self.steering_ratio * self.wheelbase * curvature + self.integral;
         self.held
     }
 }
@@ -68,13 +67,8 @@ pub struct CircleFollower {
     pub radius: f64,
     /// Preview time [s].
     pub preview_time: f64,
-    /// Wheelbase used for the feed-forward [m].
-    pub wheelbase: f64,
-    /// Overall steering ratio used for the feed-forward [-].
-    pub steering_ratio: f64,
-    /// Integral gain: steering-wheel rate per curvature error [rad/s per 1/m].
-    pub integral_gain: f64,
-    pursuit: Pursuit,
+    /// The steering law.
+    pub pursuit: Pursuit,
 }
 
 impl CircleFollower {
@@ -93,23 +87,15 @@ impl CircleFollower {
             centre,
             radius,
             preview_time: 0.6,
-            wheelbase,
-            steering_ratio,
-            integral_gain: 40.0,
-            pursuit: Pursuit::new(period),
+            pursuit: Pursuit::new(wheelbase, steering_ratio, period),
         }
     }
 
     /// The steering-wheel angle [rad].
     pub fn update(&mut self, m: &Measurements) -> f64 {
-        let gains = Gains {
-            wheelbase: self.wheelbase,
-            steering_ratio: self.steering_ratio,
-            integral_gain: self.integral_gain,
-        };
         let (centre, r, dir) = (self.centre, self.radius.abs(), self.radius.signum());
         let preview_time = self.preview_time;
-        self.pursuit.steer(m, gains, |speed| {
+        self.pursuit.steer(m, |speed| {
             let preview = (speed * preview_time).clamp(2.0, 1.5 * r);
             // Angle of the vehicle about the centre, then the previewed point on the circle.
             let (dx, dy) = (m.position[0] - centre[0], m.position[1] - centre[1]);
@@ -148,13 +134,8 @@ pub struct LaneChangeFollower {
     pub path: LaneChange,
     /// Preview time [s] (the seed's driver: 0.5 s).
     pub preview_time: f64,
-    /// Wheelbase used for the feed-forward [m].
-    pub wheelbase: f64,
-    /// Overall steering ratio used for the feed-forward [-].
-    pub steering_ratio: f64,
-    /// Integral gain: steering-wheel rate per curvature error [rad/s per 1/m].
-    pub integral_gain: f64,
-    pursuit: Pursuit,
+    /// The steering law.
+    pub pursuit: Pursuit,
 }
 
 impl LaneChangeFollower {
@@ -169,22 +150,14 @@ impl LaneChangeFollower {
         Self {
             path,
             preview_time,
-            wheelbase,
-            steering_ratio,
-            integral_gain: 40.0,
-            pursuit: Pursuit::new(period),
+            pursuit: Pursuit::new(wheelbase, steering_ratio, period),
         }
     }
 
     /// The steering-wheel angle [rad].
     pub fn update(&mut self, m: &Measurements) -> f64 {
-        let gains = Gains {
-            wheelbase: self.wheelbase,
-            steering_ratio: self.steering_ratio,
-            integral_gain: self.integral_gain,
-        };
         let (path, preview_time) = (self.path, self.preview_time);
-        self.pursuit.steer(m, gains, |speed| {
+        self.pursuit.steer(m, |speed| {
             let x = m.position[0] + (speed * preview_time).max(2.0);
             let target = [x, path.y(x)];
             let preview = (target[0] - m.position[0]).hypot(target[1] - m.position[1]);
