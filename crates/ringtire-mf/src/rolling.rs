@@ -52,8 +52,8 @@ pub(crate) fn my(c: &Coefficients, f: &Scaled, version: MfVersion, s: &Condition
     my
 }
 
-/// x^y for x ≥ 0 as e^(y·ln x), with x^0 = 1 as `powf`: 30 instructions fewer than glibc's
-/// `powf` (+0.5–1 % evaluations/s), within (1 + 2|y·ln x|) ulp instead of 0.5: 15 ulp at
+/// x^y for x ≥ 0 as e^(y·ln x), with x^0 = 1 as `powf`: 21 instructions fewer than glibc's
+/// `powf` (+0.5–1.7 % evaluations/s), within (1 + 2|y·ln x|) ulp instead of 0.5: 15 ulp at
 /// worst for loads from 10⁻³ to 10 times FNOMIN with |QSY7| ≤ 1.
 #[inline]
 fn pow_exp_ln(x: f64, y: f64) -> f64 {
