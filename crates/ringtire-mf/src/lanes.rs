@@ -132,13 +132,14 @@ fn atan_v(x: V) -> V {
     atan_ratio(x.abs(), splat(1.0)) | (x & splat(-0.0))
 }
 
-/// x = kπ/2 + r, |r| ≤ π/4 (about), for |x| ≤ [`REDUCE_MAX`]: (r, k mod 4).
+/// x = kπ/2 + r, |r| ≤ π/4 (about), for |x| ≤ [`REDUCE_MAX`]: r and an integer whose two
+/// lowest bits are those of k (the quadrant; the bits above are never read, so not masked).
 #[inline(always)]
 fn reduce(x: V) -> (V, u64x4) {
     let shifted = x * splat(FRAC_2_PI) + splat(ROUND);
     let kf = shifted - splat(ROUND);
     let r = (x - kf * splat(PIO2_1)) - kf * splat(PIO2_2);
-    (r, shifted.to_bits() & u64x4::splat(3))
+    (r, shifted.to_bits())
 }
 
 /// (sin r, cos r) for |r| ≤ π/4.
@@ -160,7 +161,7 @@ fn odd(k: u64x4) -> V {
 #[inline(always)]
 fn harmonic_v(x: V, q: u64x4) -> V {
     let (r, k) = reduce(x);
-    let k = (k + q) & u64x4::splat(3);
+    let k = k + q;
     let (s, c) = kernels(r);
     let v = odd(k).select(c, s);
     V::from_bits(v.to_bits() ^ ((k >> 1) << 63))
