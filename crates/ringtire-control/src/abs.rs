@@ -76,6 +76,49 @@ impl Default for AbsConfig {
     }
 }
 
+impl AbsConfig {
+    /// The first setting that is not finite or out of its range: (key, value, what is
+    /// expected); None when all are valid.
+    pub fn invalid(&self) -> Option<(&'static str, f64, &'static str)> {
+        [
+            (
+                "dump_slip",
+                self.dump_slip,
+                self.dump_slip > 0.0 && self.dump_slip < 1.0,
+                "0 < dump_slip < 1",
+            ),
+            (
+                "release_slip",
+                self.release_slip,
+                self.release_slip >= 0.0 && self.release_slip < self.dump_slip,
+                "0 ≤ release_slip < dump_slip",
+            ),
+            (
+                "apply_rate_bar_per_s",
+                self.apply_rate_bar_per_s,
+                self.apply_rate_bar_per_s > 0.0,
+                "> 0",
+            ),
+            (
+                "dump_rate_bar_per_s",
+                self.dump_rate_bar_per_s,
+                self.dump_rate_bar_per_s > 0.0,
+                "> 0",
+            ),
+            (
+                "min_speed_kmh",
+                self.min_speed_kmh,
+                self.min_speed_kmh >= 0.0,
+                "≥ 0",
+            ),
+            ("period_s", self.period_s, self.period_s > 0.0, "> 0"),
+        ]
+        .into_iter()
+        .find(|(_, value, ok, _)| !(value.is_finite() && *ok))
+        .map(|(key, value, _, expected)| (key, value, expected))
+    }
+}
+
 /// What a wheel's valves do.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum AbsMode {

@@ -51,6 +51,42 @@ delta_channels = ["fx", "fy", "fz"]
     )
 }
 
+/// The `timeseries.csv` of the run in `out`: the column index of a header (`name[unit]`)
+/// and the rows.
+fn timeseries(out: &Path) -> (impl Fn(&str) -> usize + use<>, Vec<Vec<f64>>) {
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let header: Vec<String> = csv
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .map(String::from)
+        .collect();
+    let rows = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let col = move |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("no {name} in {header:?}"))
+    };
+    (col, rows)
+}
+
+/// Run the scenario `text` written to `<dir>/<file>`: it must fail without leaving an
+/// output folder; its message is returned.
+fn error_of(dir: &Path, file: &str, text: &str) -> String {
+    let path = dir.join(file);
+    std::fs::write(&path, text).unwrap();
+    let out = dir.join("out");
+    let msg = run_scenario(&path, &out).unwrap_err().to_string();
+    assert!(!out.exists(), "{file}: partial output left");
+    msg
+}
+
 #[test]
 fn the_rig_rolls_over_an_enveloped_cleat() {
     let dir = scratch("rig");
@@ -60,19 +96,7 @@ fn the_rig_rolls_over_an_enveloped_cleat() {
     assert_eq!(summary.steps, 1500);
     assert!(summary.warnings.is_empty(), "{:?}", summary.warnings);
 
-    let csv = std::fs::read_to_string(dir.join("out/timeseries.csv")).unwrap();
-    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
-    let col = |name: &str| {
-        header
-            .iter()
-            .position(|h| *h == name)
-            .unwrap_or_else(|| panic!("no {name} in {header:?}"))
-    };
-    let rows: Vec<Vec<f64>> = csv
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-        .collect();
+    let (col, rows) = timeseries(&dir.join("out"));
     let (t, w, dfx, fz) = (
         col("time[s]"),
         col("road.height[m]"),
@@ -150,33 +174,25 @@ fn the_oblique_cleat_scenario_shows_the_seeds_modes_as_psd_peaks() {
 
 #[test]
 fn modal_coordinates_need_the_rigid_ring() {
-    let dir = scratch("modalkey");
-    let file = dir.join("rig.toml");
     let text = rig_scenario("").replace(
         "model = \"rigid_ring\"",
         "model = \"mf_relaxed\"\nmodal_coordinates = true",
     );
-    std::fs::write(&file, text).unwrap();
-    let msg = run_scenario(&file, &dir.join("out"))
-        .unwrap_err()
-        .to_string();
+    let msg = error_of(&scratch("modalkey"), "rig.toml", &text);
     assert!(msg.contains("tire.modal_coordinates"), "{msg}");
-    assert!(!dir.join("out").exists());
 }
 
 #[test]
 fn an_unknown_rig_key_names_the_file_line_and_key() {
-    let dir = scratch("rigkey");
-    let file = dir.join("rig.toml");
-    std::fs::write(&file, rig_scenario("speed_kph = 3.0")).unwrap();
-    let msg = run_scenario(&file, &dir.join("out"))
-        .unwrap_err()
-        .to_string();
+    let msg = error_of(
+        &scratch("rigkey"),
+        "rig.toml",
+        &rig_scenario("speed_kph = 3.0"),
+    );
     assert!(
         msg.contains("rig.toml:24:1: in [rig]: unknown field `speed_kph`"),
         "{msg}"
     );
-    assert!(!dir.join("out").exists());
 }
 
 #[test]
@@ -228,13 +244,8 @@ fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
         .unwrap()
         .replace("abs = {}", "abs = { dump_slip = 1.5 }")
         .replace("../data/", &format!("{}/data/", root().display()));
-    let file = dir.join("bad_abs.toml");
-    std::fs::write(&file, text).unwrap();
-    let msg = run_scenario(&file, &dir.join("bad"))
-        .unwrap_err()
-        .to_string();
+    let msg = error_of(&dir, "bad_abs.toml", &text);
     assert!(msg.contains("maneuver.abs.dump_slip"), "{msg}");
-    assert!(!dir.join("bad").exists());
 }
 
 /// Every scenario shipped in `scenarios/` (what `ringtire paper` runs) runs to its end
@@ -256,18 +267,8 @@ fn every_shipped_scenario_runs() {
         let summary = run_scenario(file, &out).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(summary.simulated_s > 0.0, "{name}");
         if name == "lane_change_80kph" {
-            let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
-            let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
-            let y = header.iter().position(|h| *h == "y[m]").unwrap();
-            let last: f64 = csv
-                .lines()
-                .last()
-                .unwrap()
-                .split(',')
-                .nth(y)
-                .unwrap()
-                .parse()
-                .unwrap();
+            let (col, rows) = timeseries(&out);
+            let last = rows.last().unwrap()[col("y[m]")];
             assert!((last - 3.5).abs() < 1.0, "lane change ends at y = {last} m");
         }
     }

@@ -318,18 +318,23 @@ struct ModalChannel {
 /// slowest tyre transient (relaxation over σ at the rig speed, the axle bounce) has died.
 const SETTLE_S: f64 = 1.0;
 
+/// The rig of `config` with every schedule held at its t = 0 value, settled for
+/// [`SETTLE_S`] on the flat road at 0.5 ms steps: the state [`ModalFilter`] linearises at.
+fn settled_at_start(tire: RigidRing, config: &RigConfig) -> Result<Rig<RigidRing>, TireError> {
+    let mut rig = Rig::new(tire, config.frozen_at(0.0), EffectivePlane::level(0.0))?;
+    let h = 5e-4;
+    for _ in 0..(SETTLE_S / h).round() as usize {
+        rig.step(h);
+    }
+    Ok(rig)
+}
+
 impl ModalFilter {
     /// Linearise `tire` on the rig of `config` at its start: every schedule held at its
     /// value at t = 0, settled for 1 s on the flat road, axle held where it settled.
     pub fn at_start(tire: RigidRing, config: &RigConfig) -> Result<Self, TireError> {
-        let frozen = config.frozen_at(0.0);
-        let rim_inertia = frozen.rim_inertia_kgm2;
-        let mut rig = Rig::new(tire, frozen, EffectivePlane::level(0.0))?;
-        let h = 5e-4;
-        for _ in 0..(SETTLE_S / h).round() as usize {
-            rig.step(h);
-        }
-        let lin = Linearised::of(&rig, rim_inertia);
+        let rig = settled_at_start(tire, config)?;
+        let lin = Linearised::of(&rig, config.rim_inertia_kgm2);
         let evd = eigen(&lin.jac)?;
         let left = evd.U().partial_piv_lu().inverse();
         let n = lin.y0.len();
@@ -490,16 +495,8 @@ mod tests {
         let filter = ModalFilter::at_start(tire.clone(), &config).unwrap();
         let names: Vec<String> = filter.channels().map(|c| c.name).collect();
         for target in ["mode.yaw", "mode.camber", "mode.vertical"] {
-            // The state the filter linearised at, reached the same way.
-            let mut rig = Rig::new(
-                tire.clone(),
-                config.frozen_at(0.0),
-                EffectivePlane::level(0.0),
-            )
-            .unwrap();
-            for _ in 0..(SETTLE_S / 5e-4).round() as usize {
-                rig.step(5e-4);
-            }
+            // The state the filter linearised at.
+            let mut rig = settled_at_start(tire.clone(), &config).unwrap();
             assert_eq!(&rig.packed_state()[..filter.y0.len()], &filter.y0[..]);
             let lin = Linearised::of(&rig, config.rim_inertia_kgm2);
             let evd = eigen(&lin.jac).unwrap();

@@ -325,8 +325,12 @@ impl Maneuver {
                 pressure_bar,
             } => linear_table("maneuver.brake.pressure_bar", time_s, pressure_bar, BAR)?,
         };
-        if let Some(a) = &config.abs {
-            check_abs(a)?;
+        if let Some((key, value, expected)) = config.abs.and_then(|a| a.invalid()) {
+            return Err(VehicleError::BadParameter {
+                key: format!("maneuver.abs.{key}"),
+                value,
+                expected: expected.into(),
+            });
         }
         Ok(Self {
             steering,
@@ -409,53 +413,6 @@ impl Maneuver {
             && m.speed.abs() < 0.01
             && m.wheel_spin.iter().all(|w| w.abs() < 0.05)
     }
-}
-
-/// The ABS settings are finite, ordered and positive where they must be.
-fn check_abs(a: &AbsConfig) -> Result<(), VehicleError> {
-    let checks = [
-        (
-            "dump_slip",
-            a.dump_slip,
-            a.dump_slip > 0.0 && a.dump_slip < 1.0,
-            "0 < dump_slip < 1",
-        ),
-        (
-            "release_slip",
-            a.release_slip,
-            a.release_slip >= 0.0 && a.release_slip < a.dump_slip,
-            "0 ≤ release_slip < dump_slip",
-        ),
-        (
-            "apply_rate_bar_per_s",
-            a.apply_rate_bar_per_s,
-            a.apply_rate_bar_per_s > 0.0,
-            "> 0",
-        ),
-        (
-            "dump_rate_bar_per_s",
-            a.dump_rate_bar_per_s,
-            a.dump_rate_bar_per_s > 0.0,
-            "> 0",
-        ),
-        (
-            "min_speed_kmh",
-            a.min_speed_kmh,
-            a.min_speed_kmh >= 0.0,
-            "≥ 0",
-        ),
-        ("period_s", a.period_s, a.period_s > 0.0, "> 0"),
-    ];
-    for (key, value, ok, expected) in checks {
-        if !(value.is_finite() && ok) {
-            return Err(VehicleError::BadParameter {
-                key: format!("maneuver.abs.{key}"),
-                value,
-                expected: expected.into(),
-            });
-        }
-    }
-    Ok(())
 }
 
 /// A linear schedule from `time_s` / values (scaled to SI).
