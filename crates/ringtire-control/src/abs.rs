@@ -94,6 +94,18 @@ impl AbsConfig {
                 "0 ≤ release_slip < dump_slip",
             ),
             (
+                "dump_pulse_s",
+                self.dump_pulse_s,
+                self.dump_pulse_s > 0.0,
+                "> 0",
+            ),
+            (
+                "hold_decel_mps2",
+                self.hold_decel_mps2,
+                self.hold_decel_mps2 > 0.0,
+                "> 0",
+            ),
+            (
                 "apply_rate_bar_per_s",
                 self.apply_rate_bar_per_s,
                 self.apply_rate_bar_per_s > 0.0,
@@ -307,6 +319,66 @@ mod tests {
         // Between samples the held command is returned, never above the demand.
         let p = abs.update(&measurements(0.031, 20.0, [0.0; 4]), [50.0 * BAR; 4]);
         assert_eq!(p, [50.0 * BAR; 4]);
+    }
+
+    #[test]
+    fn every_setting_out_of_range_is_named() {
+        assert_eq!(AbsConfig::default().invalid(), None);
+        let d = AbsConfig::default();
+        for (bad, key) in [
+            (
+                AbsConfig {
+                    dump_slip: 1.0,
+                    ..d
+                },
+                "dump_slip",
+            ),
+            (
+                AbsConfig {
+                    release_slip: 0.3,
+                    ..d
+                },
+                "release_slip",
+            ),
+            (
+                AbsConfig {
+                    dump_pulse_s: 0.0,
+                    ..d
+                },
+                "dump_pulse_s",
+            ),
+            (
+                AbsConfig {
+                    hold_decel_mps2: f64::NAN,
+                    ..d
+                },
+                "hold_decel_mps2",
+            ),
+            (
+                AbsConfig {
+                    apply_rate_bar_per_s: -1.0,
+                    ..d
+                },
+                "apply_rate_bar_per_s",
+            ),
+            (
+                AbsConfig {
+                    dump_rate_bar_per_s: 0.0,
+                    ..d
+                },
+                "dump_rate_bar_per_s",
+            ),
+            (
+                AbsConfig {
+                    min_speed_kmh: f64::INFINITY,
+                    ..d
+                },
+                "min_speed_kmh",
+            ),
+            (AbsConfig { period_s: 0.0, ..d }, "period_s"),
+        ] {
+            assert_eq!(bad.invalid().map(|v| v.0), Some(key));
+        }
     }
 
     #[test]
