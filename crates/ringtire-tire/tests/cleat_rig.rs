@@ -1,7 +1,7 @@
 //! The fixed-axle rig over the seed's oblique cleat (10 mm × 20 mm at 43.5°, 39 km/h, TNO
 //! 205/60R15, 10 × 10 cams): the road input at RK4's stage positions (`Rig::step_on`)
 //! makes the response converge with the step like the integrator, so the scenario and the
-//! `rig_oblique_cleat_rtf` bench can run at 1 ms.
+//! `rig_oblique_cleat_rtf` bench can run at 1.5 ms.
 
 use ringtire_road::Road;
 use ringtire_road::flat::Flat;
@@ -16,7 +16,7 @@ const AXLE_HEIGHT_M: f64 = 0.292748;
 const DURATION_S: f64 = 0.6;
 
 /// Recording interval [s], a multiple of every step compared.
-const SAMPLE_S: f64 = 1e-3;
+const SAMPLE_S: f64 = 1.5e-3;
 
 /// Channels compared: hub fx, fy, fz, mx, mz (ISO-C) and the rim spin.
 const CHANNELS: [&str; 6] = ["fx", "fy", "fz", "mx", "mz", "omega"];
@@ -94,7 +94,7 @@ fn oblique_cleat_rig_converges_at_the_bench_step() {
     // Reference: 0.25 ms. Tolerance 1 % of every Δ channel's peak-to-peak value (the
     // seed's comparison is of these amplitudes, ΔFx ≈ 4·ΔFy). The plane held over a step
     // (one enveloper update per step) is first-order in the step: it fails the same check
-    // at 1 ms (≈ 4 %), which shows the test can fail.
+    // at the same step, which shows the test can fail.
     let reference = delta(2.5e-4, true);
     let (e, ch) = worst_change(&delta(STEP_S, true), &reference);
     println!(
@@ -102,7 +102,7 @@ fn oblique_cleat_rig_converges_at_the_bench_step() {
         100.0 * e
     );
     assert!(e < 0.01, "{ch} peak-to-peak changes by {:.2} %", 100.0 * e);
-    let (held, ch) = worst_change(&delta(1e-3, false), &reference);
-    println!("held plane at 1 ms: {:.3} % ({ch})", 100.0 * held);
+    let (held, ch) = worst_change(&delta(STEP_S, false), &reference);
+    println!("held plane at {STEP_S} s: {:.3} % ({ch})", 100.0 * held);
     assert!(held > 0.02, "held plane unexpectedly accurate: {held}");
 }

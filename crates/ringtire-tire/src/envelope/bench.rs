@@ -9,9 +9,10 @@ use ringtire_core::Stopwatch;
 use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
 
 /// Integration step [s], as in `scenarios/oblique_cleat_39kph.toml`: with the road
-/// input at RK4's stage positions ([`Rig::step_on`]) 1 ms changes every peak-to-peak
-/// value by < 0.3 % against 0.25 ms (test `oblique_cleat_rig_converges_at_the_bench_step`).
-pub const STEP_S: f64 = 1e-3;
+/// input at RK4's stage positions ([`Rig::step_on`]) 1.5 ms changes every peak-to-peak
+/// value by ≈ 0.5 % against 0.25 ms, inside the 1 % limit of the test
+/// `oblique_cleat_rig_converges_at_the_bench_step`.
+pub const STEP_S: f64 = 1.5e-3;
 
 /// Simulated time of one run [s]: settle, cross the cleat at 1 m, ring out.
 const RUN_S: f64 = 0.6;
@@ -32,7 +33,7 @@ pub fn seed_oblique_cleat() -> Obstacle {
 
 /// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of
 /// the rig with the rigid-ring TNO 205/60R15 over the oblique cleat with 10 × 10 cams,
-/// step 1 ms, axle held at the height of 4000 N hub load, repeated for about 1.5 s.
+/// step [`STEP_S`], axle held at the height of 4000 N hub load, repeated for about 1.5 s.
 pub fn rig_oblique_cleat_rtf() -> f64 {
     let mf = bench_mf();
     let params = EnvelopeParams::from_tir(mf.params()).expect("embedded .tir cams are valid");
