@@ -15,8 +15,10 @@
 //! - atan: |x| > tan(3π/8): π/2 − atan(1/|x|); |x| > tan(π/8): π/4 + atan((|x|−1)/(|x|+1));
 //!   then atan t = t + t³ P(t²) on |t| ≤ tan(π/8).
 //! - sin, cos: x = kπ/2 + r with |r| ≤ π/4 (π/2 in two parts, Cody–Waite, the leading
-//!   product exact for |k| < 2²⁰), then sin r = r + r³ S(r²), cos r = 1 − r²/2 + r⁴ C(r²) and the quadrant
-//!   k mod 4. Lanes beyond |x| = 10⁵ (never in the Magic Formula) are redone by `f64`.
+//!   product exact for |k| < 2²⁰), then sin r = r + r³ S(r²) and the quadrant k mod 4; where
+//!   the quadrant asks for cos r, it is 1 − 2 sin²(r/2) (one polynomial for every lane, no
+//!   second kernel). Lanes beyond |x| = 10⁵ (never in the Magic Formula) are redone by `f64`.
+//!   tan keeps cos r = 1 − r²/2 + r⁴ C(r²) next to sin r.
 //! - atan(√(tan² x + r)) (the equivalent slip angles): tan x = n/d from the sine and cosine
 //!   kernels, then atan(√(n² + r d²)/|d|) by the atan kernel's ranges applied to the ratio.
 
@@ -142,13 +144,18 @@ fn reduce(x: V) -> (V, u64x4) {
     (r, shifted.to_bits())
 }
 
+/// sin r for |r| ≤ π/4.
+#[inline(always)]
+fn sine(r: V) -> V {
+    r + r * (r * r) * estrin6(&SIN_P, r * r)
+}
+
 /// (sin r, cos r) for |r| ≤ π/4.
 #[inline(always)]
 fn kernels(r: V) -> (V, V) {
     let u = r * r;
-    let s = r + r * u * estrin6(&SIN_P, u);
     let c = splat(1.0) - splat(0.5) * u + u * u * estrin6(&COS_P, u);
-    (s, c)
+    (sine(r), c)
 }
 
 /// All ones where bit 0 of `k` is set.
@@ -157,13 +164,15 @@ fn odd(k: u64x4) -> V {
     V::from_bits(u64x4::splat(0) - (k & u64x4::splat(1)))
 }
 
-/// sin(x + q·π/2): the quadrant k + q picks the kernel and the sign.
+/// sin(x + q·π/2): the quadrant k + q picks sin r or cos r and the sign. One polynomial
+/// for both: cos r = 1 − 2 sin²(r/2) where k + q is odd.
 #[inline(always)]
 fn harmonic_v(x: V, q: u64x4) -> V {
     let (r, k) = reduce(x);
     let k = k + q;
-    let (s, c) = kernels(r);
-    let v = odd(k).select(c, s);
+    let odd = odd(k);
+    let s = sine(r * (splat(1.0) - (odd & splat(0.5))));
+    let v = odd.select(splat(1.0) - (s + s) * s, s);
     V::from_bits(v.to_bits() ^ ((k >> 1) << 63))
 }
 
