@@ -228,12 +228,14 @@ fn outside(x: f64) -> bool {
 /// Lanes outside the reduced range redone by `f64`: `f(i)` is lane i's value.
 #[inline(always)]
 fn fix_wide<const N: usize>(x: &[f64; N], y: &mut [f64; N], f: impl Fn(usize) -> f64) {
-    // The test on whole vectors (the padding zeros are inside).
-    let mut inside = true;
+    // One test for all vectors: lane-wise sums of the magnitudes, each within the range only
+    // if all its terms are (NaN and ∞ carry through; the padding zeros add nothing). A sum
+    // beyond it with every term inside only takes the slow path, which then redoes no lane.
+    let mut sum = splat(0.0);
     for i in (0..N).step_by(W) {
-        inside &= V::new(vector(x, i)).abs().simd_le(splat(REDUCE_MAX)).all();
+        sum += V::new(vector(x, i)).abs();
     }
-    if !inside {
+    if !sum.simd_le(splat(REDUCE_MAX)).all() {
         redo_wide(x, y, f);
     }
 }
