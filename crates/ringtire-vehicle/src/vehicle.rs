@@ -17,8 +17,9 @@
 //! Integration (see `docs/vehicle.md`): one force evaluation per step, symplectic
 //! (semi-implicit) Euler for the mechanical states, linearly implicit wheel spin with
 //! the Moreau brake rule, exact exponential updates of the first-order lags. A tire with
-//! a state (rigid ring) is advanced with its rim spin by RK4 over the step, as on the
-//! fixed-axle rig, and the chassis moves under its mean wrench over the step.
+//! a state (rigid ring) is advanced with its rim spin and its wheel's travel by RK4 over
+//! the step, as on the fixed-axle rig, and the chassis moves under its mean wrench over
+//! the step.
 
 #![allow(non_snake_case)]
 // frame-explicit names (p_EC_E, q_EB), design.md §3
@@ -28,7 +29,7 @@
 use crate::brakes::{brake_torque, lag_gain};
 use crate::driveline::{Gearbox, drive_torque};
 use crate::error::VehicleError;
-use crate::params::VehicleParams;
+use crate::params::{AxleParams, VehicleParams};
 use crate::steering::{overall_ratio, road_wheel_angles};
 use crate::suspension::{anti_roll_bar, elastic_force, kinematics, spring_preload};
 use nalgebra::{SMatrix, SVector, UnitQuaternion};
@@ -171,30 +172,58 @@ pub struct Vehicle<T: Tire> {
     scratch: Vec<f64>,
 }
 
-/// What one wheel's tire-and-spin integration holds over a vehicle step: the tire input
-/// at the start of the step (the axle moves on with its velocity within the step), the
-/// drive torque and the brake capacity [N m].
+/// What one wheel's tire, spin and travel integration holds over a vehicle step: the tire
+/// input at the start of the step (the body moves on with its velocity within the step),
+/// the drive torque and the brake capacity [N m], and the wheel's travel coordinate.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct HeldWheel {
     input: TireInput,
     drive: f64,
     capacity: f64,
+    travel: HeldTravel,
 }
 
-/// One wheel's tire state and rim spin ω (packed last) as an ODE over a vehicle step, the
-/// way the fixed-axle rig integrates them: the axle moves at its start-of-step velocity
-/// (position p + τ·v, orientation and road plane held), the wind-up spring and the road act
-/// on the rim through the tire's spin moment, the brake is a friction torque opposing the
-/// spin, and a locked rim stays at ω = 0.
+/// The travel equation of one wheel held over a vehicle step: m|∂r/∂s|² s̈ = Q, with Q the
+/// hub wrench's virtual work on the path, the suspension forces at the integrated travel,
+/// and the terms of gravity, the body's motion and its acceleration (estimated by the
+/// previous step's) held at the start of the step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct HeldTravel {
+    /// ∂r/∂s of the wheel centre and ∂θ/∂s of the carrier, in E [-, rad/m].
+    path_E: Vec3,
+    turn_E: Vec3,
+    /// Travel [m] and travel rate [m/s] at the start of the step.
+    travel: f64,
+    rate: f64,
+    /// Travel [m] and rate [m/s] of the other wheel of the axle (for the anti-roll bar; it
+    /// moves on at its rate within the step).
+    other: f64,
+    other_rate: f64,
+    /// Generalised force of gravity and of the body's motion and acceleration [N].
+    held_force: f64,
+    /// Generalised mass m|∂r/∂s|² [kg].
+    mass: f64,
+}
+
+/// One wheel's tire state, rim spin ω, travel s and travel rate (packed last, in that
+/// order) as an ODE over a vehicle step, the way the fixed-axle rig integrates the tire:
+/// the body moves at its start-of-step velocity and the wheel centre on its travel path
+/// (orientation and road plane held), the wind-up spring and the road act on the rim
+/// through the tire's spin moment, the brake is a friction torque opposing the spin, and a
+/// locked rim stays at ω = 0. The unsprung mass is integrated with its tire: its
+/// anti-phase mode against the belt (≈ 90 Hz) is unstable with a 2 ms explicit coupling.
 struct WheelSystem<'a, T: Tire> {
     tire: &'a T,
     held: HeldWheel,
     inertia: f64,
     locked: bool,
-    /// Stage counter and RK4-weighted sums of the hub force, moment (E) and the tire's
-    /// spin torque over the stages of one step.
+    axle: &'a AxleParams,
+    spring_preload: f64,
+    left: bool,
+    /// Stage counter and RK4-weighted sums of the hub force, moment (E), the tire's spin
+    /// torque and the suspension's travel force over the stages of one step.
     stage: Cell<usize>,
-    mean: Cell<(Vec3, Vec3, f64)>,
+    mean: Cell<(Vec3, Vec3, f64, f64)>,
     start: Cell<TireOutput>,
 }
 
@@ -214,24 +243,48 @@ enum Hub<'a> {
 const RK4_WEIGHTS: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
 
 /// The mean wrench of one wheel over a step, as the chassis sees it: hub force and
-/// moment in E [N, N m], total spin torque on the rim (tire + drive + brake) [N m] and
-/// the mean brake torque [N m].
+/// moment in E [N, N m], total spin torque on the rim (tire + drive + brake) [N m], the
+/// mean brake torque [N m], the suspension's mean travel force [N], and the travel [m]
+/// and rate [m/s] at the end of the step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct HubWrench {
     force: Vec3,
     moment: Vec3,
     spin: f64,
     brake: f64,
+    suspension: f64,
+    travel: f64,
+    travel_rate: f64,
 }
 
 impl<T: Tire> WheelSystem<'_, T> {
-    fn input_at(&self, tau: f64, omega: f64) -> TireInput {
+    /// The tire input `tau` after the start of the step at rim spin `omega`, travel `s`
+    /// and travel rate `ds`.
+    fn input_at(&self, tau: f64, omega: f64, s: f64, ds: f64) -> TireInput {
         let input = self.held.input;
+        let t = &self.held.travel;
+        let off = s - t.travel - tau * t.rate;
+        let d_rate = ds - t.rate;
         TireInput {
-            p_EC_E: input.p_EC_E + tau * input.v_EC_E,
+            p_EC_E: input.p_EC_E + tau * input.v_EC_E + t.path_E * off,
+            v_EC_E: input.v_EC_E + t.path_E * d_rate,
+            w_EC_E: input.w_EC_E + t.turn_E * d_rate,
             omega_rim: if self.locked { 0.0 } else { omega },
             ..input
         }
+    }
+
+    /// Suspension force (spring, damper, stops, anti-roll bar) on the travel `s` [m] at
+    /// rate `ds` [m/s], `tau` after the start of the step [N].
+    fn suspension(&self, tau: f64, s: f64, ds: f64) -> f64 {
+        let t = &self.held.travel;
+        let other = t.other + tau * t.other_rate;
+        let arb = if self.left {
+            anti_roll_bar(self.axle, s, other).0
+        } else {
+            anti_roll_bar(self.axle, other, s).1
+        };
+        elastic_force(self.axle, self.spring_preload, s, ds) + arb
     }
 
     /// Spin torque on the rim from the tire and the drive (brake excluded) [N m].
@@ -243,31 +296,43 @@ impl<T: Tire> WheelSystem<'_, T> {
 
 impl<T: Tire> System for WheelSystem<'_, T> {
     fn len(&self) -> usize {
-        <T::State as OdeState>::LEN + 1
+        <T::State as OdeState>::LEN + 3
     }
 
     fn derivative(&self, tau: f64, y: &[f64], dy: &mut [f64]) {
         let n = <T::State as OdeState>::LEN;
-        let input = self.input_at(tau, y[n]);
+        let (s, ds) = (y[n + 1], y[n + 2]);
+        let input = self.input_at(tau, y[n], s, ds);
         let state = T::State::unpack(&y[..n]);
         let (rate, out) = self.tire.evaluate(&state, &input);
         rate.pack(&mut dy[..n]);
-        let t_tire = out.m_hub_E.dot(&(input.r_EC * Vec3::y()));
+        let axis = input.r_EC * Vec3::y();
+        let t_tire = out.m_hub_E.dot(&axis);
+        let spin = if self.locked {
+            0.0
+        } else {
+            t_tire + self.held.drive + friction_brake(self.held.capacity, input.omega_rim)
+        };
+        let susp = self.suspension(tau, s, ds);
         let k = self.stage.get();
         if k == 0 {
             self.start.set(out);
         }
         let w = RK4_WEIGHTS[k % 4];
-        let (f, m, t) = self.mean.get();
-        self.mean
-            .set((f + w * out.f_hub_E, m + w * out.m_hub_E, t + w * t_tire));
+        let (f, m, t, q) = self.mean.get();
+        self.mean.set((
+            f + w * out.f_hub_E,
+            m + w * out.m_hub_E,
+            t + w * t_tire,
+            q + w * susp,
+        ));
         self.stage.set(k + 1);
-        dy[n] = if self.locked {
-            0.0
-        } else {
-            let brake = friction_brake(self.held.capacity, input.omega_rim);
-            (t_tire + self.held.drive + brake) / self.inertia
-        };
+        dy[n] = spin / self.inertia;
+        // Travel equation: the carrier takes the hub moment less the rim's spin torque.
+        let t = &self.held.travel;
+        let q_hub = out.f_hub_E.dot(&t.path_E) + (out.m_hub_E - spin * axis).dot(&t.turn_E);
+        dy[n + 1] = ds;
+        dy[n + 2] = (q_hub + susp + t.held_force) / t.mass;
     }
 }
 
@@ -369,9 +434,10 @@ impl<T: Tire> Vehicle<T> {
                 input: TireInput::at_rest(Vec3::zeros()),
                 drive: 0.0,
                 capacity: 0.0,
+                travel: HeldTravel::default(),
             }; 4],
             locked: [false; 4],
-            integrator: Rk4::new(n_tire + 1),
+            integrator: Rk4::new(n_tire + 3),
             spin_stiffness: [0.0; 4],
             spin_stiffness_age: [u32::MAX; 4],
             gearbox: Gearbox {
@@ -390,7 +456,7 @@ impl<T: Tire> Vehicle<T> {
             last_yaw: init.yaw,
             lifted: [false; 4],
             warnings: Vec::new(),
-            scratch: vec![0.0; n_tire + 1],
+            scratch: vec![0.0; n_tire + 3],
         };
         v.gearbox = Gearbox::for_speed(&v.params.driveline, init.speed, 0.2);
         v.settle(init, planes, &wheel_load)?;
@@ -654,6 +720,7 @@ impl<T: Tire> Vehicle<T> {
                     input,
                     drive: t_d,
                     capacity,
+                    travel: HeldTravel::default(),
                 };
                 let t_b = ring_brake_torque(self.locked[i], capacity, t_tire + t_d, st.spin[i]);
                 (t_b, c.spin_inertia)
@@ -712,10 +779,30 @@ impl<T: Tire> Vehicle<T> {
             path[i] = SVector::<f64, 6>::new(e.x, e.y, e.z, re.x, re.y, re.z);
             path_norm[i] = e.dot(&e);
             let axle = p.axle(i);
-            let q_susp =
-                elastic_force(axle, c.spring_preload, st.travel[i], st.travel_rate[i]) + arb[i];
-            q_travel[i] =
-                (f_B + mi * g_B).dot(&e) + m_B.dot(&kin.drot_ds) + q_susp - mi * e.dot(&(wv + ci));
+            let q_susp = match hub {
+                Hub::Mean(w) => w[i].suspension,
+                _ => {
+                    elastic_force(axle, c.spring_preload, st.travel[i], st.travel_rate[i]) + arb[i]
+                }
+            };
+            let q_held = mi * (g_B.dot(&e) - e.dot(&(wv + ci)));
+            q_travel[i] = f_B.dot(&e) + m_B.dot(&kin.drot_ds) + q_susp + q_held;
+            if stateful {
+                // The body's acceleration over the step, estimated by the last step's.
+                let a_body = &self.sample;
+                let u_a = e.dot(&a_body.body_accel) + re.dot(&a_body.body_ang_accel);
+                let other = i ^ 1;
+                self.held[i].travel = HeldTravel {
+                    path_E: r_EB * e,
+                    turn_E: r_EB * kin.drot_ds,
+                    travel: st.travel[i],
+                    rate: st.travel_rate[i],
+                    other: st.travel[other],
+                    other_rate: st.travel_rate[other],
+                    held_force: q_held - mi * u_a,
+                    mass: mi * path_norm[i],
+                };
+            }
         }
         force -= m_total * wv;
         let mut schur = SMatrix::<f64, 6, 6>::zeros();
@@ -786,13 +873,15 @@ impl<T: Tire> Vehicle<T> {
         self.sample = ev;
         self.sample_state = self.state;
         self.sample_time = self.time;
+        let mut hub = None;
         if n > 0 {
-            // Tire states with the rim spins: RK4 over the step, one wheel at a time (its
-            // first stage gives the start-of-step outputs); the chassis then moves under
-            // the wheels' mean wrench over the step.
-            let hub: [HubWrench; 4] = std::array::from_fn(|i| self.advance_wheel(i, h));
-            ev = self.evaluate(planes, h, Hub::Mean(&hub));
+            // Tire states with the rim spins and wheel travels: RK4 over the step, one
+            // wheel at a time (its first stage gives the start-of-step outputs); the
+            // chassis then moves under the wheels' mean wrench over the step.
+            let wrench: [HubWrench; 4] = std::array::from_fn(|i| self.advance_wheel(i, h));
+            ev = self.evaluate(planes, h, Hub::Mean(&wrench));
             self.sample = ev;
+            hub = Some(wrench);
         }
         let st = &mut self.state;
         // Symplectic Euler: velocities first, positions with the new velocities.
@@ -801,6 +890,14 @@ impl<T: Tire> Vehicle<T> {
         for i in 0..4 {
             st.travel_rate[i] += h * ev.travel_accel[i];
             st.travel[i] += h * st.travel_rate[i];
+        }
+        if let Some(hub) = &hub {
+            // The travel as integrated with the tire, corrected for the difference of the
+            // body's acceleration from its estimate (constant over the step: the rate
+            // changes by h·Δa, the travel by h²/2·Δa).
+            for i in 0..4 {
+                st.travel[i] = hub[i].travel + 0.5 * h * (st.travel_rate[i] - hub[i].travel_rate);
+            }
         }
         if n == 0 {
             for i in 0..4 {
@@ -875,8 +972,11 @@ impl<T: Tire> Vehicle<T> {
             held: self.held[i],
             inertia: self.corners[i].spin_inertia,
             locked: self.locked[i],
+            axle: self.params.axle(i),
+            spring_preload: self.corners[i].spring_preload,
+            left: VehicleParams::side(i) > 0.0,
             stage: Cell::new(0),
-            mean: Cell::new((Vec3::zeros(), Vec3::zeros(), 0.0)),
+            mean: Cell::new((Vec3::zeros(), Vec3::zeros(), 0.0, 0.0)),
             start: Cell::new(TireOutput::default()),
         };
         let before = if wheel.locked {
@@ -887,12 +987,15 @@ impl<T: Tire> Vehicle<T> {
         let y = &mut self.scratch;
         self.tire_state[i].pack(&mut y[..n]);
         y[n] = before;
+        y[n + 1] = self.state.travel[i];
+        y[n + 2] = self.state.travel_rate[i];
         self.integrator.step(&wheel, 0.0, h, y);
         let state = T::State::unpack(&y[..n]);
+        let (travel, travel_rate) = (y[n + 1], y[n + 2]);
         let capacity = wheel.held.capacity;
         let mut omega = if wheel.locked { 0.0 } else { y[n] };
         let holding = |w: &WheelSystem<'_, T>| {
-            let input = w.input_at(h, 0.0);
+            let input = w.input_at(h, 0.0, travel, travel_rate);
             w.spin_torque(&state, &input).abs() <= capacity
         };
         if wheel.locked {
@@ -912,7 +1015,7 @@ impl<T: Tire> Vehicle<T> {
         self.state.spin[i] = omega;
         // The rim's angular impulse over the step fixes the mean brake torque (the lock
         // included); the tire's wrench is the RK4-weighted mean of its stages.
-        let (force, moment, t_tire) = wheel.mean.get();
+        let (force, moment, t_tire, suspension) = wheel.mean.get();
         let spin = wheel.inertia * (omega - before) / h;
         self.sample.tire[i] = wheel.start.get();
         HubWrench {
@@ -920,6 +1023,9 @@ impl<T: Tire> Vehicle<T> {
             moment,
             spin,
             brake: spin - t_tire - wheel.held.drive,
+            suspension,
+            travel,
+            travel_rate,
         }
     }
 
