@@ -27,18 +27,20 @@ use std::f64::consts::{FRAC_2_PI, FRAC_PI_4};
 use wide::{f64x4, u64x4};
 
 // Kernel coefficients, ascending powers of u = t² (atan) or r² (sin, cos): tools/fit_lanes.out.
-const ATAN_P: [f64; 11] = [
-    -0.3333333333333333,
-    0.1999999999999552,
-    -0.14285714284666542,
-    0.11111111015256361,
-    -0.09090904578123903,
-    0.07692183190826087,
-    -0.06664511447381948,
-    0.0585814891280221,
-    -0.0508544973794026,
-    0.03923165829558719,
-    -0.01917688711906226,
+// atan's ten reach 0.78 of the bound above on the test grid's range (2.8 ulp against a
+// long-double reference at worst, where eleven gave 0.66 and 2.2 ulp, for 40 instructions
+// more per Magic Formula evaluation).
+const ATAN_P: [f64; 10] = [
+    -0.3333333333333325,
+    0.19999999999898407,
+    -0.1428571426609662,
+    0.11111109636534361,
+    -0.09090852557176049,
+    0.0769105515839315,
+    -0.06649613695291669,
+    0.05736332165907643,
+    -0.04483334622272886,
+    0.02275052699336167,
 ];
 const SIN_P: [f64; 6] = [
     -0.16666666666666666,
@@ -87,17 +89,17 @@ fn splat(x: f64) -> V {
 /// pairs of those with u², u⁴, …): Horner's operations in a chain of depth log₂N, not N.
 /// `tools/fit_lanes.py` checks the kernels in the same order of operations.
 #[inline(always)]
-fn estrin11(c: &[f64; 11], u: V) -> V {
+fn estrin10(c: &[f64; 10], u: V) -> V {
     let k = |i: usize| splat(c[i]);
     let (u2, u4) = (u * u, u * u * (u * u));
     let u8 = u4 * u4;
     let (a0, a1, a2) = (k(0) + k(1) * u, k(2) + k(3) * u, k(4) + k(5) * u);
     let (a3, a4) = (k(6) + k(7) * u, k(8) + k(9) * u);
-    let (b0, b1, b2) = (a0 + a1 * u2, a2 + a3 * u2, a4 + k(10) * u2);
-    (b0 + b1 * u4) + b2 * u8
+    let (b0, b1) = (a0 + a1 * u2, a2 + a3 * u2);
+    (b0 + b1 * u4) + a4 * u8
 }
 
-/// Six coefficients, as [`estrin11`].
+/// Six coefficients, as [`estrin10`].
 #[inline(always)]
 fn estrin6(c: &[f64; 6], u: V) -> V {
     let k = |i: usize| splat(c[i]);
@@ -124,7 +126,7 @@ fn atan_ratio(p: V, q: V) -> V {
     let lo = hi * splat(PI_LO_RATIO);
     let u = t * t;
     // t + lo while the polynomial runs: one addition less after it.
-    hi + ((t + lo) + t * u * estrin11(&ATAN_P, u))
+    hi + ((t + lo) + t * u * estrin10(&ATAN_P, u))
 }
 
 /// Arc tangent [rad], in [−π/2, π/2].

@@ -50,7 +50,7 @@ def cos_f(u):
 T8 = mp.tan(mp.pi / 8)
 P4 = mp.pi / 4
 out = {}
-for name, f, hi, n in [("ATAN", atan_f, T8**2, 11), ("SIN", sin_f, P4**2, 6), ("COS", cos_f, P4**2, 6)]:
+for name, f, hi, n in [("ATAN", atan_f, T8**2, 10), ("SIN", sin_f, P4**2, 6), ("COS", cos_f, P4**2, 6)]:
     cs, err = fit(f, hi, n)
     out[name] = cs
     print(f"// {name}: {n} coefficients, fit error {err:.2e} (of the kernel)")
