@@ -29,23 +29,32 @@ impl PureFy {
     }
 }
 
-/// The argument of the arc tangent in Kyα at inclination `gamma_s` [P2012 (4.E25)].
+/// The argument of the arc tangent in Kyα at inclination `gamma_s` [P2012 (4.E25)] (γ* or,
+/// for `None`, 0: there the inclination terms are left out, not multiplied by zero).
 #[inline]
-pub(crate) fn kya_arg(c: &Coefficients, k: &Common, gamma_s: f64) -> f64 {
+pub(crate) fn kya_arg(c: &Coefficients, k: &Common, gamma_s: Option<f64>) -> f64 {
     let y = &c.lateral;
-    (k.fz * k.f.inv_fz0p) / ((y.pky2 + y.pky5 * gamma_s * gamma_s) * (1.0 + y.ppy2 * k.dpi))
+    let g = gamma_s.map_or(y.pky2, |g| y.pky2 + y.pky5 * g * g);
+    (k.fz * k.f.inv_fz0p) / (g * (1.0 + y.ppy2 * k.dpi))
 }
 
 /// Cornering stiffness Kyα at inclination `gamma_s` [P2012 (4.E25)], given
 /// `sine` = sin(PKY4·atan(`kya_arg`)).
 #[inline]
-pub(crate) fn kya_with(c: &Coefficients, k: &Common, z3: f64, gamma_s: f64, sine: f64) -> f64 {
+pub(crate) fn kya_with(
+    c: &Coefficients,
+    k: &Common,
+    z3: f64,
+    gamma_s: Option<f64>,
+    sine: f64,
+) -> f64 {
     let y = &c.lateral;
-    k.f.kya_peak * (1.0 + y.ppy1 * k.dpi) * (1.0 - y.pky3 * gamma_s.abs()) * z3 * sine
+    let peak = k.f.kya_peak * (1.0 + y.ppy1 * k.dpi);
+    gamma_s.map_or(peak, |g| peak * (1.0 - y.pky3 * g.abs())) * z3 * sine
 }
 
 /// Kyα at inclination `gamma_s` on its own (outside the batched evaluation).
-pub(crate) fn kya(c: &Coefficients, k: &Common, z3: f64, gamma_s: f64) -> f64 {
+pub(crate) fn kya(c: &Coefficients, k: &Common, z3: f64, gamma_s: Option<f64>) -> f64 {
     let angle = c.lateral.pky4 * kya_arg(c, k, gamma_s).atan();
     kya_with(c, k, z3, gamma_s, angle.sin())
 }
@@ -79,7 +88,8 @@ impl PureBase {
     }
 }
 
-/// The coefficients of Fy0 at inclination `gamma_s` (γ*) with its cornering stiffness
+/// The coefficients of Fy0 at inclination `gamma_s` (γ*, or 0 for `None`: the inclination
+/// terms left out) with its cornering stiffness
 /// `Kya` [P2012 (4.E20)–(4.E30)]; `Kya0` (at γ = 0) enters with turn slip, which `z` carries.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
@@ -89,36 +99,39 @@ pub(crate) fn pure(
     k: &Common,
     z: &Zeta,
     b: &PureBase,
-    gamma_s: f64,
+    gamma_s: Option<f64>,
     Kya: f64,
     Kya0: f64,
 ) -> PureFy {
     let (y, s) = (&c.lateral, &c.scaling);
     let fz = k.fz;
-    let SVyg = b.svyg * gamma_s; // (4.E28)
+    let SVyg = gamma_s.map_or(0.0, |g| b.svyg * g); // (4.E28)
     let inv_Kya_p = 1.0 / (Kya + EPS * sign_nz(Kya)); // (4.E39)
     let mut SHy = if version == MfVersion::Mf52 {
         // MF-Tyre 5.2 manual (via MFeval); the turn-slip shift is not part of MF 5.2.
-        b.SHy0 + y.phy3 * gamma_s * s.lkyc
+        gamma_s.map_or(b.SHy0, |g| b.SHy0 + y.phy3 * g * s.lkyc)
     } else {
         let (zeta0, zeta4) = if z.on {
             turn_slip_shift(c, k, z, b.Kyg0, SVyg, Kya, Kya0)
         } else {
             (1.0, 1.0)
         };
-        b.SHy0 + (b.Kyg0 * gamma_s - SVyg) * inv_Kya_p * zeta0 + zeta4 - 1.0 // (4.E27)
+        gamma_s.map_or(b.SHy0, |g| b.SHy0 + (b.Kyg0 * g - SVyg) * inv_Kya_p * zeta0) + zeta4 - 1.0 // (4.E27)
     };
-    let mut SVy = b.SVy0 + SVyg; // (4.E29)
+    let mut SVy = gamma_s.map_or(b.SVy0, |_| b.SVy0 + SVyg); // (4.E29)
     if k.low_speed {
         SVy *= k.smooth;
         SHy *= k.smooth;
     }
     let alpha_y = k.alpha_s + SHy; // (4.E20)
     let Cy = k.f.cy; // (4.E21)
-    let mut muy = b.muy0 * (1.0 - y.pdy3 * gamma_s * gamma_s); // (4.E23)
+    let mut muy = gamma_s.map_or(b.muy0, |g| b.muy0 * (1.0 - y.pdy3 * g * g)); // (4.E23)
     let Dy = muy * fz * z.z2; // (4.E22)
-    let mut Ey =
-        b.Ey0 * (1.0 + y.pey5 * gamma_s * gamma_s - (y.pey3 + y.pey4 * gamma_s) * sign_nz(alpha_y)); // (4.E24)
+    let sign_alpha = sign_nz(alpha_y);
+    let mut Ey = b.Ey0
+        * gamma_s.map_or(1.0 - y.pey3 * sign_alpha, |g| {
+            1.0 + y.pey5 * g * g - (y.pey3 + y.pey4 * g) * sign_alpha
+        }); // (4.E24)
     if k.limits && Ey > 1.0 {
         Ey = 1.0;
     }

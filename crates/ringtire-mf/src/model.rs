@@ -338,8 +338,8 @@ impl MagicFormula {
         // arc tangent.
         let y = &c.lateral;
         let a1 = lanes::atan([
-            lateral::kya_arg(c, &k, k.gamma_s),
-            lateral::kya_arg(c, &k, 0.0),
+            lateral::kya_arg(c, &k, Some(k.gamma_s)),
+            lateral::kya_arg(c, &k, None),
             lateral::sv_yk_arg(c, &k),
             ov.atan_args[0],
             ov.atan_args[1],
@@ -354,12 +354,12 @@ impl MagicFormula {
             ],
             [0, 0, 0, 1],
         );
-        let Kya = lateral::kya_with(c, &k, z.z3, k.gamma_s, h1[0]);
-        let Kya0 = lateral::kya_with(c, &k, z.z3, 0.0, h1[1]);
+        let Kya = lateral::kya_with(c, &k, z.z3, Some(k.gamma_s), h1[0]);
+        let Kya0 = lateral::kya_with(c, &k, z.z3, None, h1[1]);
         let fx0 = longitudinal::pure(c, &k, &z);
         let base = lateral::PureBase::new(c, &k, &z);
-        let fy0 = lateral::pure(c, version, &k, &z, &base, k.gamma_s, Kya, Kya0);
-        let fy0_g0 = lateral::pure(c, version, &k, &z, &base, 0.0, Kya0, Kya0);
+        let fy0 = lateral::pure(c, version, &k, &z, &base, Some(k.gamma_s), Kya, Kya0);
+        let fy0_g0 = lateral::pure(c, version, &k, &z, &base, None, Kya0, Kya0);
 
         // Stage 2: the equivalent slip angles of the trail and residual moment.
         let sl = al.slips(&k, &fy0, fx0.Kxk);
@@ -507,7 +507,7 @@ impl MagicFormula {
         let s = Conditions::new(&self.params, &input, false);
         let k = Common::new(c, &self.scaled, &s, self.options.alpha_star, false);
         let kxk = longitudinal::pure(c, &k, &Zeta::NONE).Kxk;
-        (kxk, lateral::kya(c, &k, 1.0, k.gamma_s))
+        (kxk, lateral::kya(c, &k, 1.0, Some(k.gamma_s)))
     }
 
     /// Relaxation lengths (σx, σy) [m] at load `fz`, inclination `gamma`, pressure `p`.
