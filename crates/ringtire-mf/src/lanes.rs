@@ -99,13 +99,14 @@ fn estrin10(c: &[f64; 10], u: V) -> V {
     (b0 + b1 * u4) + a4 * u8
 }
 
-/// Six coefficients, as [`estrin10`].
+/// Six coefficients: the pairs as in [`estrin10`], then Horner's scheme in u² over the three
+/// (as deep as Estrin's u⁴ level, without u⁴: two operations fewer).
 #[inline(always)]
 fn estrin6(c: &[f64; 6], u: V) -> V {
     let k = |i: usize| splat(c[i]);
-    let (u2, u4) = (u * u, u * u * (u * u));
+    let u2 = u * u;
     let (a0, a1, a2) = (k(0) + k(1) * u, k(2) + k(3) * u, k(4) + k(5) * u);
-    (a0 + a1 * u2) + a2 * u4
+    (a2 * u2 + a1) * u2 + a0
 }
 
 /// Arc tangent of a ratio, atan(p/q) [rad] in [0, π/2], for p ≥ 0, q ≥ 0 (not both 0).

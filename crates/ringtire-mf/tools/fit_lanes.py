@@ -5,7 +5,8 @@ Near-minimax Chebyshev fits (mpmath.chebyfit, 60-digit arithmetic) of
   atan:  P(u) = (atan(t) - t) / t^3,      u = t^2, t in [0, tan(pi/8)]
   sin:   S(u) = (sin(r) - r) / r^3,       u = r^2, r in [0, pi/4]
   cos:   C(u) = (cos(r) - 1 + r^2/2) / r^4, u = r^2, r in [0, pi/4]
-then rounded to f64 and checked in f64 (Estrin's scheme, as the Rust code evaluates them) against
+then rounded to f64 and checked in f64 (atan by Estrin's scheme, sin and cos by pairs, then Horner's
+scheme in u^2, as the Rust code evaluates them) against
 mpmath on a dense grid. Run: python3 tools/fit_lanes.py > tools/fit_lanes.out
 """
 import mpmath as mp
@@ -30,6 +31,15 @@ def estrin(cs, u):
         v = w
         x = x * x
     return v[0]
+
+
+def pairs_horner(cs, u):
+    """Six coefficients as `lanes::estrin6` evaluates them: pairs, then Horner's scheme in u^2."""
+    a = [cs[2 * i] + cs[2 * i + 1] * u for i in range(len(cs) // 2)]
+    p = a[-1]
+    for ai in reversed(a[:-1]):
+        p = p * (u * u) + ai
+    return p
 
 
 def atan_f(u):
@@ -64,9 +74,9 @@ grid = np.linspace(0.0, float(T8), 20001)[1:]
 e = max(abs(float(mp.atan(t)) - (t + t * t * t * estrin(out["ATAN"], t * t))) for t in grid)
 print(f"// atan kernel on (0, tan(pi/8)]: max abs error vs mpmath {e:.2e}")
 grid = np.linspace(0.0, float(P4), 20001)[1:]
-e = max(abs(float(mp.sin(r)) - (r + r ** 3 * estrin(out["SIN"], r * r))) for r in grid)
+e = max(abs(float(mp.sin(r)) - (r + r ** 3 * pairs_horner(out["SIN"], r * r))) for r in grid)
 print(f"// sin kernel on (0, pi/4]: max abs error vs mpmath {e:.2e}")
-e = max(abs(float(mp.cos(r)) - (1 - r * r / 2 + r ** 4 * estrin(out["COS"], r * r))) for r in grid)
+e = max(abs(float(mp.cos(r)) - (1 - r * r / 2 + r ** 4 * pairs_horner(out["COS"], r * r))) for r in grid)
 print(f"// cos kernel on (0, pi/4]: max abs error vs mpmath {e:.2e}")
 
 # pi/2 split for the Cody-Waite reduction: a 33-bit leading part, so k*P1 is exact for
