@@ -1,5 +1,6 @@
 //! Prints `ringtire_mf::bench::mf_evals_per_s()`: `cargo run --release -p ringtire-mf --example speed`.
-//! With an argument N, instead runs exactly N evaluations (for instruction counting); with
+//! With an argument N, instead runs exactly N evaluations (for instruction counting; `trail N`:
+//! N calls of `forces_with_trail`); with
 //! `chained`, prints the time per `forces` and per `forces_with_trail` call when each input
 //! depends on the previous output (as in the rigid ring's RK4 stages).
 use std::hint::black_box;
@@ -46,12 +47,25 @@ fn main() {
             println!("chained_us forces {forces:.4} forces_with_trail {with_trail:.4}");
         }
         Some(arg) => {
+            // `trail N`: N calls of `forces_with_trail` instead.
+            let (trail, arg) = match arg {
+                "trail" => (true, std::env::args().nth(2).unwrap_or_default()),
+                _ => (false, arg.to_string()),
+            };
             let n: usize = arg.parse().expect("a number of evaluations or `chained`");
             let tyre = MagicFormula::from_file(path.as_ref()).unwrap();
             let mut sink = 0.0;
-            for i in 0..n {
-                let r = tyre.forces(black_box(&input(i)));
-                sink += r.fx + r.fy + r.mz + r.mx + r.my;
+            if trail {
+                for i in 0..n {
+                    let x = black_box(input(i));
+                    let (r, t) = tyre.forces_with_trail(&x, x.alpha * 0.9);
+                    sink += r.fx + r.fy + r.mz + r.mx + r.my + t.t + t.mzr;
+                }
+            } else {
+                for i in 0..n {
+                    let r = tyre.forces(black_box(&input(i)));
+                    sink += r.fx + r.fy + r.mz + r.mx + r.my;
+                }
             }
             println!("{sink}");
         }
