@@ -8,8 +8,9 @@
 //! functions here are branch-free within a lane (masks and selects, no early return), so the
 //! loops over the lanes vectorise and their dependency chains overlap.
 //!
-//! Accuracy about 1 ulp: within 1e-16 + 2.3e-16·|f| of `f64`'s (atan(√(tan² x + r)) within
-//! 2 ulp of its composition in `f64`), tested on dense grids below. Method: textbook argument reduction, then polynomial kernels fitted
+//! Accuracy 1–3 ulp: within 1e-16 + 2.3e-16·|f| of `f64`'s (atan(√(tan² x + r)) within
+//! 2 ulp of its composition in `f64`), tested on dense grids below. Method: textbook
+//! argument reduction, then polynomial kernels fitted
 //! (near-minimax Chebyshev, 60 digits) by `tools/fit_lanes.py`; its output, with the f64
 //! check of each kernel, is `tools/fit_lanes.out`.
 //! - atan: |x| > tan(3π/8): π/2 − atan(1/|x|); |x| > tan(π/8): π/4 + atan((|x|−1)/(|x|+1));
