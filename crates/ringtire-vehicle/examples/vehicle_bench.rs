@@ -1,7 +1,34 @@
 //! Print the vehicle speed figures (same functions as `ringtire bench`); an argument `mf` or
-//! `ring` runs only that figure (for profiling).
+//! `ring` runs only that figure (for profiling). `mf-count N` runs the `vehicle_mf_rtf`
+//! maneuver exactly N times without a clock (for instruction counts: the difference of two
+//! counts is the cost of the runs); `mf-trace` prints every recorded channel after every
+//! step of one run (shortest round-trip decimals, to compare two builds bit for bit).
+use ringtire_vehicle::bench::MfRun;
+
 fn main() {
-    let only = std::env::args().nth(1);
+    let mut args = std::env::args().skip(1);
+    let only = args.next();
+    match only.as_deref() {
+        Some("mf-count") => {
+            let n: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
+            let bench = MfRun::new();
+            let simulated: f64 = (0..n).map(|_| bench.run(|_| ())).sum();
+            println!("simulated {simulated} s");
+            return;
+        }
+        Some("mf-trace") => {
+            let bench = MfRun::new();
+            let mut out = Vec::new();
+            bench.run(|v| {
+                out.resize(v.channels().len(), 0.0);
+                v.sample(&mut out);
+                let line: Vec<String> = out.iter().map(|x| format!("{x:e}")).collect();
+                println!("{}", line.join(" "));
+            });
+            return;
+        }
+        _ => {}
+    }
     let run = |name: &str| only.as_deref().is_none_or(|o| o == name);
     if run("mf") {
         println!(

@@ -46,25 +46,56 @@ fn real_time_factor(mut run: impl FnMut() -> f64) -> f64 {
     simulated / clock.spent()
 }
 
-/// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of the
-/// default vehicle on four steady-state MF tires (TNO 205/60R15) on a flat road, one core,
-/// step 5 ms, over a 10 s sine-steer maneuver repeated for about 1.5 s (each run from a
-/// copy of the vehicle built at static equilibrium once, before the clock starts).
-pub fn vehicle_mf_rtf() -> f64 {
-    let (params, mf, init) = default_setup();
-    let config = ManeuverConfig::from_toml_str(MANEUVER, "bench").expect("bench maneuver parses");
-    let planes = [EffectivePlane::level(0.0); 4];
-    let start = Vehicle::new(params, MfSteady::new(mf), init, &planes).expect("vehicle builds");
-    real_time_factor(|| {
-        let mut v = start.clone();
+/// The `vehicle_mf_rtf` run: the default vehicle on four steady-state MF tires (TNO
+/// 205/60R15), built at static equilibrium once, and the 10 s sine-steer maneuver at 80 km/h
+/// on a flat road with a 5 ms step.
+pub struct MfRun {
+    start: Vehicle<MfSteady>,
+    config: ManeuverConfig,
+    planes: [EffectivePlane; 4],
+}
+
+impl MfRun {
+    /// Build the vehicle (the equilibrium search runs here, outside any clock).
+    pub fn new() -> Self {
+        let (params, mf, init) = default_setup();
+        let config =
+            ManeuverConfig::from_toml_str(MANEUVER, "bench").expect("bench maneuver parses");
+        let planes = [EffectivePlane::level(0.0); 4];
+        let start = Vehicle::new(params, MfSteady::new(mf), init, &planes).expect("vehicle builds");
+        Self {
+            start,
+            config,
+            planes,
+        }
+    }
+
+    /// One 10 s run from a copy of the built vehicle, calling `each` after every step;
+    /// returns the simulated time [s].
+    pub fn run(&self, mut each: impl FnMut(&Vehicle<MfSteady>)) -> f64 {
+        let mut v = self.start.clone();
         let mut driver =
-            Maneuver::new(&config, v.params(), &v.measurements()).expect("maneuver builds");
+            Maneuver::new(&self.config, v.params(), &v.measurements()).expect("maneuver builds");
         for _ in 0..(10.0 / STEP_S) as usize {
             let c = driver.controls(&v.measurements());
-            v.step(STEP_S, &c, &planes).expect("finite run");
+            v.step(STEP_S, &c, &self.planes).expect("finite run");
+            each(&v);
         }
         v.time()
-    })
+    }
+}
+
+impl Default for MfRun {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of
+/// [`MfRun`], one core, repeated for about 1.5 s.
+pub fn vehicle_mf_rtf() -> f64 {
+    let bench = MfRun::new();
+    real_time_factor(|| bench.run(|_| ()))
 }
 
 /// Step of the rigid-ring benchmark [s]: the fixed-axle rig's RK4 step

@@ -378,24 +378,25 @@ impl AxleFile {
         let key = |k: &str| format!("{axle}.{k}");
         let k = &self.kinematics;
         let kin_key = |k: &str| format!("{axle}.kinematics.{k}");
-        let kinematics = Kinematics {
-            camber: Table::scaled(&kin_key("camber_deg"), &k.travel_mm, MM, &k.camber_deg, DEG)?,
-            toe_in: Table::scaled(&kin_key("toe_in_deg"), &k.travel_mm, MM, &k.toe_in_deg, DEG)?,
-            contact_lateral: Table::scaled(
+        let kinematics = Kinematics::new(
+            &kin_key("travel_mm"),
+            Table::scaled(&kin_key("camber_deg"), &k.travel_mm, MM, &k.camber_deg, DEG)?,
+            Table::scaled(&kin_key("toe_in_deg"), &k.travel_mm, MM, &k.toe_in_deg, DEG)?,
+            Table::scaled(
                 &kin_key("contact_lateral_outward_mm"),
                 &k.travel_mm,
                 MM,
                 &k.contact_lateral_outward_mm,
                 MM,
             )?,
-            contact_longitudinal: Table::scaled(
+            Table::scaled(
                 &kin_key("contact_longitudinal_mm"),
                 &k.travel_mm,
                 MM,
                 &k.contact_longitudinal_mm,
                 MM,
             )?,
-        };
+        )?;
         let c = &self.compliance;
         let per_kn = DEG / 1000.0;
         let compliance = Compliance {

@@ -110,7 +110,7 @@ pub fn steady_state_gradients<T: Tire>(
         let t = axle.track;
         let k_susp = wheel_rate * t * t / 2.0 + axle.anti_roll_bar;
         let k_tire = coef[i].k_vertical * t * t / 2.0;
-        let rc = 0.5 * t * axle.kinematics.contact_lateral.eval(0.0).1;
+        let rc = 0.5 * t * axle.kinematics.eval(0.0).contact_lateral.1;
         (k_susp * k_tire / (k_susp + k_tire), k_susp, rc)
     };
     let (kf, kf_susp, rcf) = axle_roll(0);
@@ -137,9 +137,9 @@ pub fn steady_state_gradients<T: Tire>(
             let (k_eff, k_susp) = if i < 2 { (kf, kf_susp) } else { (kr, kr_susp) };
             let phi = roll * ay;
             let phi_susp = phi * k_eff / k_susp;
-            let k = &axle.kinematics;
-            let roll_steer = k.toe_in.eval(0.0).1 * 0.5 * t * phi_susp;
-            let roll_camber = phi + k.camber.eval(0.0).1 * 0.5 * t * phi_susp;
+            let k = axle.kinematics.eval(0.0);
+            let roll_steer = k.toe_in.1 * 0.5 * t * phi_susp;
+            let roll_camber = phi + k.camber.1 * 0.5 * t * phi_susp;
             let x = if i < 2 { a_t } else { -b_t };
             let c = &axle.compliance;
             let denom = 1.0 - cf.c_steer * c.steer_per_lateral - cf.c_roll * c.camber_per_lateral;

@@ -5,6 +5,7 @@
 //! Wheel order FL, FR, RL, RR. Axle data describe the left corner; the right corner is
 //! its mirror image.
 
+use crate::error::VehicleError;
 use crate::table::Table;
 
 /// Sprung mass, its inertia about its own CG (body axes) and the CG position.
@@ -28,17 +29,60 @@ pub struct MassParams {
     pub wheelbase: f64,
 }
 
-/// Kinematic curves of one (left) corner against wheel travel s (+ = jounce) [m].
+/// Kinematic curves of one (left) corner against wheel travel s (+ = jounce) [m], on one
+/// set of travel points (so that a lookup finds the interval once).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Kinematics {
-    /// Camber change (+ = top outward) [rad] vs travel [m].
-    pub camber: Table,
-    /// Toe change (+ = toe-in) [rad] vs travel [m].
-    pub toe_in: Table,
-    /// Lateral contact-point motion (+ = outward) [m] vs travel [m].
-    pub contact_lateral: Table,
-    /// Longitudinal contact-point motion (+ = forward) [m] vs travel [m].
-    pub contact_longitudinal: Table,
+    /// Camber change, toe change, lateral and longitudinal contact-point motion, in the
+    /// order of [`KinematicsAt`].
+    curves: [Table; 4],
+}
+
+/// The kinematic curves' (value, slope d/ds) at one wheel travel s [m].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KinematicsAt {
+    /// Camber change (+ = top outward) [rad] and its slope [rad/m].
+    pub camber: (f64, f64),
+    /// Toe change (+ = toe-in) [rad] and its slope [rad/m].
+    pub toe_in: (f64, f64),
+    /// Lateral contact-point motion (+ = outward) [m] and its slope [-].
+    pub contact_lateral: (f64, f64),
+    /// Longitudinal contact-point motion (+ = forward) [m] and its slope [-].
+    pub contact_longitudinal: (f64, f64),
+}
+
+impl Kinematics {
+    /// The curves of camber [rad], toe-in [rad], lateral and longitudinal contact motion [m]
+    /// against travel [m]; they must share their travel points (`key` names them in the
+    /// error).
+    pub fn new(
+        key: &str,
+        camber: Table,
+        toe_in: Table,
+        contact_lateral: Table,
+        contact_longitudinal: Table,
+    ) -> Result<Self, VehicleError> {
+        let curves = [camber, toe_in, contact_lateral, contact_longitudinal];
+        if curves[1..].iter().any(|t| !t.same_points(&curves[0])) {
+            return Err(VehicleError::BadTable {
+                key: key.to_string(),
+                reason: "the four kinematic curves must share their travel points".into(),
+            });
+        }
+        Ok(Self { curves })
+    }
+
+    /// The curves at travel `s` [m] (each as the table's `eval`).
+    pub fn eval(&self, s: f64) -> KinematicsAt {
+        let [camber, toe_in, contact_lateral, contact_longitudinal] =
+            Table::eval_shared(&self.curves, s);
+        KinematicsAt {
+            camber,
+            toe_in,
+            contact_lateral,
+            contact_longitudinal,
+        }
+    }
 }
 
 /// Linear compliances of one corner.
@@ -191,5 +235,27 @@ impl VehicleParams {
     /// +1 for a left wheel, −1 for a right wheel.
     pub fn side(i: usize) -> f64 {
         if i.is_multiple_of(2) { 1.0 } else { -1.0 }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kinematic_curves_on_different_travel_points_are_rejected() {
+        let t = |x: Vec<f64>| Table::new("k", x, vec![0.0, 1.0, 3.0]).unwrap();
+        let (a, b) = (t(vec![-0.1, 0.0, 0.1]), t(vec![-0.1, 0.0, 0.12]));
+        let e = Kinematics::new(
+            "front.kinematics.travel_mm",
+            a.clone(),
+            a.clone(),
+            b,
+            a.clone(),
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("front.kinematics.travel_mm"), "{e}");
+        let k = Kinematics::new("k", a.clone(), a.clone(), a.clone(), a.clone()).unwrap();
+        assert_eq!(k.eval(0.05).toe_in, a.eval(0.05));
     }
 }

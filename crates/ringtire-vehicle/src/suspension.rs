@@ -10,7 +10,7 @@
 //! jacking (anti-roll, anti-dive) forces and the roll and pitch centres come out of the
 //! tables; no roll-centre height is entered anywhere.
 
-use crate::params::AxleParams;
+use crate::params::{AxleParams, KinematicsAt};
 use ringtire_core::Vec3;
 
 /// Kinematic state of one corner at travel s, in the body frame.
@@ -31,11 +31,12 @@ pub struct CornerKinematics {
 /// Kinematics of corner `side` (+1 left, −1 right) at travel `s` [m]; `design` is the
 /// wheel-centre design position relative to the sprung CG (body frame).
 pub fn kinematics(axle: &AxleParams, side: f64, design: Vec3, s: f64) -> CornerKinematics {
-    let k = &axle.kinematics;
-    let (camber, dcamber) = k.camber.eval(s);
-    let (toe, dtoe) = k.toe_in.eval(s);
-    let (lat, dlat) = k.contact_lateral.eval(s);
-    let (lon, dlon) = k.contact_longitudinal.eval(s);
+    let KinematicsAt {
+        camber: (camber, dcamber),
+        toe_in: (toe, dtoe),
+        contact_lateral: (lat, dlat),
+        contact_longitudinal: (lon, dlon),
+    } = axle.kinematics.eval(s);
     let radius = axle.wheel_centre_height;
     // Contact point = wheel centre + rotation × (0, 0, −radius): a camber rotation θx
     // moves it by radius·θx in y. Outward wheel-centre motion = outward contact motion

@@ -15,9 +15,12 @@ pub struct Table {
     y: Vec<f64>,
     /// Node slopes dy/dx from the Fritsch–Carlson rule.
     slope: Vec<f64>,
-    /// Per interval i, the cubic y = y_i + d (c₁ + d (c₂ + d c₃)) in d = x − x_i: the
-    /// Hermite form expanded once at construction.
-    cubic: Vec<[f64; 3]>,
+    /// Per interval i, [x_i, y_i, c₁, c₂, c₃] of the cubic y = y_i + d (c₁ + d (c₂ + d c₃))
+    /// in d = x − x_i: the Hermite form expanded once at construction, with its node, so
+    /// that a lookup reads one record.
+    piece: Vec<[f64; 5]>,
+    /// [x, y, dy/dx] at the first and the last point (the linear continuations).
+    ends: [[f64; 3]; 2],
     /// 1 / spacing when the points are equally spaced (O(1) interval index), else 0.
     inv_spacing: f64,
 }
@@ -78,7 +81,8 @@ impl Table {
             x,
             y,
             slope,
-            cubic: Vec::new(),
+            piece: Vec::new(),
+            ends: [[0.0; 3]; 2],
             inv_spacing: 0.0,
         };
         t.expand(linear);
@@ -89,22 +93,29 @@ impl Table {
     /// `linear`: straight lines between the points instead of PCHIP (input schedules).
     fn expand(&mut self, linear: bool) {
         let n = self.x.len();
-        self.cubic = (0..n - 1)
+        self.piece = (0..n - 1)
             .map(|i| {
-                let h = self.x[i + 1] - self.x[i];
-                let secant = (self.y[i + 1] - self.y[i]) / h;
+                let (x, y) = (self.x[i], self.y[i]);
+                let h = self.x[i + 1] - x;
+                let secant = (self.y[i + 1] - y) / h;
                 if linear {
-                    return [secant, 0.0, 0.0];
+                    return [x, y, secant, 0.0, 0.0];
                 }
                 // Cubic Hermite on [x_i, x_i + h] with end slopes m₀, m₁ in powers of d.
                 let (m0, m1) = (self.slope[i], self.slope[i + 1]);
                 [
+                    x,
+                    y,
                     m0,
                     (3.0 * secant - 2.0 * m0 - m1) / h,
                     (m0 + m1 - 2.0 * secant) / (h * h),
                 ]
             })
             .collect();
+        self.ends = [
+            [self.x[0], self.y[0], self.slope[0]],
+            [self.x[n - 1], self.y[n - 1], self.slope[n - 1]],
+        ];
         let spacing = (self.x[n - 1] - self.x[0]) / (n - 1) as f64;
         let uniform = self
             .x
@@ -115,13 +126,13 @@ impl Table {
 
     /// The interval i with x_i ≤ x < x_{i+1}, for x strictly inside the table.
     fn interval(&self, x: f64) -> usize {
-        let last = self.x.len() - 2;
+        let last = self.piece.len() - 1;
         if self.inv_spacing > 0.0 {
             // Equal spacing: the index from the position, corrected by one for rounding.
-            let mut i = (((x - self.x[0]) * self.inv_spacing) as usize).min(last);
-            if x < self.x[i] {
+            let mut i = (((x - self.ends[0][0]) * self.inv_spacing) as usize).min(last);
+            if x < self.piece[i][0] {
                 i -= 1;
-            } else if i < last && x >= self.x[i + 1] {
+            } else if i < last && x >= self.piece[i + 1][0] {
                 i += 1;
             }
             i
@@ -147,23 +158,43 @@ impl Table {
 
     /// Value and slope (y, dy/dx) at `x`.
     pub fn eval(&self, x: f64) -> (f64, f64) {
-        let n = self.x.len();
-        if x <= self.x[0] {
-            return (self.y[0] + self.slope[0] * (x - self.x[0]), self.slope[0]);
+        let [lo, hi] = self.ends;
+        if x <= lo[0] {
+            return (lo[1] + lo[2] * (x - lo[0]), lo[2]);
         }
-        if x >= self.x[n - 1] {
-            return (
-                self.y[n - 1] + self.slope[n - 1] * (x - self.x[n - 1]),
-                self.slope[n - 1],
-            );
+        if x >= hi[0] {
+            return (hi[1] + hi[2] * (x - hi[0]), hi[2]);
         }
-        let i = self.interval(x);
-        let [c1, c2, c3] = self.cubic[i];
-        let d = x - self.x[i];
+        self.cubic(self.interval(x), x)
+    }
+
+    /// Value and slope at `x` of interval `i`'s cubic.
+    #[inline]
+    fn cubic(&self, i: usize, x: f64) -> (f64, f64) {
+        let [xi, yi, c1, c2, c3] = self.piece[i];
+        let d = x - xi;
         (
-            self.y[i] + d * (c1 + d * (c2 + d * c3)),
+            yi + d * (c1 + d * (c2 + d * c3)),
             c1 + d * (2.0 * c2 + 3.0 * d * c3),
         )
+    }
+
+    /// True when `other` has the same points x.
+    pub(crate) fn same_points(&self, other: &Table) -> bool {
+        self.x == other.x
+    }
+
+    /// Value and slope at `x` of each of `tables`, which must have the same points
+    /// ([`Self::same_points`]): the interval is found once, the numbers are those of
+    /// [`Self::eval`].
+    pub(crate) fn eval_shared<const N: usize>(tables: &[Table; N], x: f64) -> [(f64, f64); N] {
+        let first = &tables[0];
+        let [lo, hi] = first.ends;
+        if !(x > lo[0] && x < hi[0]) {
+            return std::array::from_fn(|k| tables[k].eval(x));
+        }
+        let i = first.interval(x);
+        std::array::from_fn(|k| tables[k].cubic(i, x))
     }
 
     /// Value at `x`.
@@ -265,6 +296,32 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn shared_lookups_give_each_tables_own_numbers() {
+        let travel: Vec<f64> = (0..9).map(|k| -0.08 + 0.02 * k as f64).collect();
+        let curve = |f: fn(f64) -> f64| {
+            Table::new("k", travel.clone(), travel.iter().map(|&s| f(s)).collect()).unwrap()
+        };
+        let tables = [
+            curve(|s| -12.0 * s),
+            curve(|s| 0.3 * s * s),
+            curve(|s| s.sin()),
+            curve(|s| (3.0 * s).exp()),
+        ];
+        for k in -150..=150 {
+            let x = 0.11 * k as f64 / 150.0;
+            let shared = Table::eval_shared(&tables, x);
+            for (t, v) in tables.iter().zip(shared) {
+                assert_eq!(t.eval(x), v, "x {x}");
+            }
+        }
+        assert!(
+            Table::eval_shared(&tables, f64::NAN)
+                .iter()
+                .all(|v| v.0.is_nan())
+        );
     }
 
     #[test]

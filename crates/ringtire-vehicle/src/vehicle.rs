@@ -166,7 +166,13 @@ pub struct Vehicle<T: Tire> {
     sample_state: ChassisState,
     sample_time: f64,
     yaw_turns: f64,
+    /// Wrapped yaw [rad] of the orientation `yaw_of` (set by `step`, so that
+    /// `measurements` at the same state does not compute it again).
     last_yaw: f64,
+    yaw_of: Option<UnitQuaternion<f64>>,
+    /// Step [s] of the first-order lag gains and the gains (brake, front and rear
+    /// compliance).
+    lag_gains: (f64, f64, [f64; 2]),
     lifted: [bool; 4],
     warnings: Vec<String>,
     scratch: Vec<f64>,
@@ -454,6 +460,8 @@ impl<T: Tire> Vehicle<T> {
             sample_time: 0.0,
             yaw_turns: 0.0,
             last_yaw: init.yaw,
+            yaw_of: None,
+            lag_gains: (f64::NAN, 0.0, [0.0; 2]),
             lifted: [false; 4],
             warnings: Vec::new(),
             scratch: vec![0.0; n_tire + 3],
@@ -909,11 +917,17 @@ impl<T: Tire> Vehicle<T> {
             (st.q_EB * UnitQuaternion::from_scaled_axis(h * st.w_B)).into_inner(),
         );
         let p = &self.params;
-        let brake_gain = lag_gain(p.brakes.lag, h);
-        let compliance_gain = [
-            lag_gain(p.front.compliance.lag, h),
-            lag_gain(p.rear.compliance.lag, h),
-        ];
+        if self.lag_gains.0 != h {
+            self.lag_gains = (
+                h,
+                lag_gain(p.brakes.lag, h),
+                [
+                    lag_gain(p.front.compliance.lag, h),
+                    lag_gain(p.rear.compliance.lag, h),
+                ],
+            );
+        }
+        let (_, brake_gain, compliance_gain) = self.lag_gains;
         for i in 0..4 {
             let target = if controls.brake_pressure[i].is_finite() {
                 controls.brake_pressure[i].clamp(0.0, p.brakes.max_pressure)
@@ -958,6 +972,7 @@ impl<T: Tire> Vehicle<T> {
             self.yaw_turns += 1.0;
         }
         self.last_yaw = yaw;
+        self.yaw_of = Some(self.state.q_EB);
         self.check_finite()
     }
 
@@ -1166,7 +1181,10 @@ impl<T: Tire> Vehicle<T> {
     /// Measurements for drivers and controllers (current state).
     pub fn measurements(&self) -> Measurements {
         let st = &self.state;
-        let (_, _, yaw_wrapped) = st.q_EB.euler_angles();
+        let yaw_wrapped = match self.yaw_of {
+            Some(q) if q.coords == st.q_EB.coords => self.last_yaw,
+            _ => st.q_EB.euler_angles().2,
+        };
         let v_E = st.q_EB * st.v_B;
         let a_E = st.q_EB
             * (self.sample.body_accel + self.sample_state.w_B.cross(&self.sample_state.v_B));
