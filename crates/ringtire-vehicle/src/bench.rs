@@ -98,15 +98,15 @@ pub fn vehicle_mf_rtf() -> f64 {
     real_time_factor(|| bench.run(|_| ()))
 }
 
-/// Step of the rigid-ring benchmark [s]: the fixed-axle rig's RK4 step
-/// (`docs/rigid-ring.md` §5); the vehicle integrates each tire's state and rim spin with RK4
-/// over its step, and halving it changes a step steer and hard braking by < 0.2 % RMS
-/// (`tests/ring_step.rs`).
-const RING_STEP_S: f64 = 1e-3;
+/// Step of the rigid-ring benchmark [s]: the vehicle integrates each tire's state, rim
+/// spin and wheel travel with RK4 over its step, and halving it changes a step steer by
+/// < 0.1 % RMS and hard braking by < 0.25 % RMS (`tests/ring_step.rs`, `docs/vehicle.md`).
+const RING_STEP_S: f64 = 2e-3;
 
 /// Real-time factor of the default vehicle on four rigid-ring tires (TNO 205/60R15) with
 /// the 3D tandem-cam enveloping model on every wheel, on the ISO 8608 "bad asphalt" road
-/// (class C), 80 km/h held, light steer, step 1 ms, 1 s runs repeated for about 1.5 s
+/// (class C), 80 km/h held, light steer, step 2 ms with the road planes at RK4's stage
+/// positions ([`Vehicle::step_on`]), 1 s runs repeated for about 1.5 s
 /// (each from a copy of the vehicle and its enveloping contacts built before the clock
 /// starts); simulated s per CPU s of the measuring thread (else per wall s).
 pub fn vehicle_ring_rtf() -> f64 {
@@ -130,10 +130,8 @@ pub fn vehicle_ring_rtf() -> f64 {
     real_time_factor(|| {
         let mut v = start.clone();
         let mut contacts = contacts.clone();
-        let mut planes = flat;
         for _ in 0..(1.0 / RING_STEP_S) as usize {
-            v.update_planes(&road, &mut contacts, &mut planes);
-            if v.step(RING_STEP_S, &controls, &planes).is_err() {
+            if v.step_on(RING_STEP_S, &controls, &road, &mut contacts).is_err() {
                 break;
             }
         }

@@ -36,7 +36,7 @@ use nalgebra::{SMatrix, SVector, UnitQuaternion};
 use ringtire_control::Measurements;
 use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
 use ringtire_road::Road;
-use ringtire_tire::envelope::{RoadContact, WheelPose};
+use ringtire_tire::envelope::{PlanePath, RoadContact, WheelPose};
 use ringtire_tire::{EffectivePlane, Tire, TireInput, TireOutput};
 use std::cell::Cell;
 
@@ -176,6 +176,8 @@ pub struct Vehicle<T: Tire> {
     lifted: [bool; 4],
     warnings: Vec<String>,
     scratch: Vec<f64>,
+    /// The end planes of the last [`Vehicle::step_on`] (the next one's start planes).
+    carried_planes: Option<[EffectivePlane; 4]>,
 }
 
 /// What one wheel's tire, spin and travel integration holds over a vehicle step: the tire
@@ -226,6 +228,9 @@ struct WheelSystem<'a, T: Tire> {
     axle: &'a AxleParams,
     spring_preload: f64,
     left: bool,
+    /// The road plane over the step, which starts at `t0` [s].
+    path: PlanePath,
+    t0: f64,
     /// Stage counter and RK4-weighted sums of the hub force, moment (E), the tire's spin
     /// torque and the suspension's travel force over the stages of one step.
     stage: Cell<usize>,
@@ -276,6 +281,7 @@ impl<T: Tire> WheelSystem<'_, T> {
             v_EC_E: input.v_EC_E + t.path_E * d_rate,
             w_EC_E: input.w_EC_E + t.turn_E * d_rate,
             omega_rim: if self.locked { 0.0 } else { omega },
+            plane: self.path.at(self.t0 + tau),
             ..input
         }
     }
@@ -465,6 +471,7 @@ impl<T: Tire> Vehicle<T> {
             lifted: [false; 4],
             warnings: Vec::new(),
             scratch: vec![0.0; n_tire + 3],
+            carried_planes: None,
         };
         v.gearbox = Gearbox::for_speed(&v.params.driveline, init.speed, 0.2);
         v.settle(init, planes, &wheel_load)?;
@@ -856,6 +863,50 @@ impl<T: Tire> Vehicle<T> {
         controls: &Controls,
         planes: &[EffectivePlane; 4],
     ) -> Result<(), VehicleError> {
+        self.carried_planes = None;
+        self.step_along(h, controls, &planes.map(PlanePath::held))
+    }
+
+    /// Advance by `h` [s] with `controls` held over `road`, each wheel seeing it through
+    /// its `contacts` entry (FL, FR, RL, RR): the effective plane is evaluated at the
+    /// wheel's poses at the start, middle and end of the step (RK4's stage times; the
+    /// body moving on at its velocity) with the contact patch of the last tire outputs,
+    /// and interpolated in between, as on the fixed-axle rig (`Rig::step_on`). The end
+    /// planes are the next step's start planes, so each step updates every enveloper
+    /// twice. A tire without a state sees the start plane.
+    pub fn step_on<R: Road + ?Sized>(
+        &mut self,
+        h: f64,
+        controls: &Controls,
+        road: &R,
+        contacts: &mut [RoadContact; 4],
+    ) -> Result<(), VehicleError> {
+        let now = self.tire_inputs(&[EffectivePlane::level(0.0); 4]);
+        let carried = self.carried_planes.take();
+        let paths: [PlanePath; 4] = std::array::from_fn(|i| {
+            let pose = |tau: f64| WheelPose {
+                p_EC_E: now[i].p_EC_E + tau * now[i].v_EC_E,
+                v_EC_E: now[i].v_EC_E,
+                r_EC: Rot3::from_scaled_axis(tau * now[i].w_EC_E) * now[i].r_EC,
+            };
+            let c = self.sample.tire[i].contact;
+            let poses = [pose(0.0), pose(0.5 * h), pose(h)];
+            let start = carried.map(|p| p[i]);
+            PlanePath::staged(&mut contacts[i], road, self.time, h, &poses, c.a, c.b, start)
+        });
+        self.step_along(h, controls, &paths)?;
+        self.carried_planes = Some(paths.map(|p| *p.end()));
+        Ok(())
+    }
+
+    /// [`Self::step`] with each wheel's plane over the step from `paths`.
+    fn step_along(
+        &mut self,
+        h: f64,
+        controls: &Controls,
+        paths: &[PlanePath; 4],
+    ) -> Result<(), VehicleError> {
+        let planes = &paths.map(|p| *p.start());
         if !(h.is_finite() && h > 0.0) {
             return Err(VehicleError::BadParameter {
                 key: "step_s".into(),
@@ -886,7 +937,8 @@ impl<T: Tire> Vehicle<T> {
             // Tire states with the rim spins and wheel travels: RK4 over the step, one
             // wheel at a time (its first stage gives the start-of-step outputs); the
             // chassis then moves under the wheels' mean wrench over the step.
-            let wrench: [HubWrench; 4] = std::array::from_fn(|i| self.advance_wheel(i, h));
+            let wrench: [HubWrench; 4] =
+                std::array::from_fn(|i| self.advance_wheel(i, h, &paths[i]));
             ev = self.evaluate(planes, h, Hub::Mean(&wrench));
             self.sample = ev;
             hub = Some(wrench);
@@ -980,7 +1032,7 @@ impl<T: Tire> Vehicle<T> {
     /// lock or release the brake as the fixed-axle rig does: a rim whose spin crosses zero
     /// (or would within a step of full brake deceleration) is held at exactly ω = 0 while
     /// the torque needed to hold it stays within the brake's capacity.
-    fn advance_wheel(&mut self, i: usize, h: f64) -> HubWrench {
+    fn advance_wheel(&mut self, i: usize, h: f64, path: &PlanePath) -> HubWrench {
         let n = <T::State as OdeState>::LEN;
         let mut wheel = WheelSystem {
             tire: &self.tire,
@@ -990,6 +1042,8 @@ impl<T: Tire> Vehicle<T> {
             axle: self.params.axle(i),
             spring_preload: self.corners[i].spring_preload,
             left: VehicleParams::side(i) > 0.0,
+            path: *path,
+            t0: self.time,
             stage: Cell::new(0),
             mean: Cell::new((Vec3::zeros(), Vec3::zeros(), 0.0, 0.0)),
             start: Cell::new(TireOutput::default()),

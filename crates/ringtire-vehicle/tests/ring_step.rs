@@ -1,6 +1,7 @@
-//! The vehicle on four rigid-ring tires at its 1 ms step (`docs/vehicle.md`, integration):
+//! The vehicle on four rigid-ring tires at its 2 ms step (`docs/vehicle.md`, integration):
 //! halving the step changes the response by < 1 % RMS, a locked wheel stays locked, and a
-//! rough-road run with the 3D enveloping model stays finite.
+//! rough-road run with the 3D enveloping model (road planes at RK4's stage positions)
+//! stays finite.
 
 mod common;
 
@@ -9,8 +10,8 @@ use ringtire_tire::envelope::{EnvelopeParams, RoadContact};
 use ringtire_tire::{RigidRing, RingOverrides};
 use ringtire_vehicle::{Controls, InitialConditions, Vehicle};
 
-/// The vehicle step for rigid-ring tires [s] (the fixed-axle rig's step, `docs/rigid-ring.md` §5).
-const STEP_S: f64 = 1e-3;
+/// The vehicle step for rigid-ring tires [s] (`docs/vehicle.md`, integration).
+const STEP_S: f64 = 2e-3;
 
 fn ring_tire() -> (RigidRing, EnvelopeParams) {
     let path = concat!(
@@ -162,7 +163,6 @@ fn a_rough_road_run_with_enveloping_stays_finite() {
     let mut contacts: [RoadContact; 4] = std::array::from_fn(|i| {
         RoadContact::enveloping(cams, v.tire_outputs()[i].contact.b).expect("enveloper")
     });
-    let mut planes = flat();
     let controls = Controls {
         steering_wheel_angle: 0.1,
         throttle: 0.15,
@@ -171,8 +171,8 @@ fn a_rough_road_run_with_enveloping_stays_finite() {
     let static_fz: f64 = v.tire_outputs().iter().map(|o| o.contact.fz).sum::<f64>() / 4.0;
     let mut fz_max = 0.0f64;
     for _ in 0..(3.0 / STEP_S) as usize {
-        v.update_planes(&road, &mut contacts, &mut planes);
-        v.step(STEP_S, &controls, &planes).expect("finite run");
+        v.step_on(STEP_S, &controls, &road, &mut contacts)
+            .expect("finite run");
         for o in v.tire_outputs() {
             assert!(o.contact.fz.is_finite() && o.contact.fz >= 0.0);
             assert!(o.f_hub_E.iter().all(|f| f.is_finite()));

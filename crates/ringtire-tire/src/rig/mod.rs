@@ -26,7 +26,6 @@ mod config;
 use std::cell::Cell;
 use std::f64::consts::TAU;
 
-use nalgebra::Unit;
 use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
 use ringtire_road::Road;
 
@@ -37,7 +36,7 @@ pub use config::{AxleSupport, RigConfig, Schedule, Spin, Surface};
 use config::Piece;
 
 use crate::TireError;
-use crate::envelope::{RoadContact, WheelPose};
+use crate::envelope::{PlanePath, RoadContact, WheelPose};
 use crate::tire::{EffectivePlane, Tire, TireInput, TireOutput};
 
 /// Extra states of the rig after the tyre's: rim spin Ω [rad/s], axle height z [m],
@@ -87,58 +86,6 @@ struct RigSystem<'a, T: Tire> {
     /// Sign of the spin the brake opposes over the interval (its direction is held so
     /// that the brake torque is smooth within a step; a reversal ends the interval).
     slip: f64,
-}
-
-/// The effective road plane over one step [t0, t0 + h]: its values at the start, the
-/// middle and the end, piecewise-linear in between (exact at RK4's stage times).
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct PlanePath {
-    t0: f64,
-    h: f64,
-    start: EffectivePlane,
-    mid: EffectivePlane,
-    end: EffectivePlane,
-}
-
-impl PlanePath {
-    /// The same plane over every step.
-    fn held(plane: EffectivePlane) -> Self {
-        Self {
-            t0: 0.0,
-            h: 0.0,
-            start: plane,
-            mid: plane,
-            end: plane,
-        }
-    }
-
-    /// The plane at time `t`.
-    fn at(&self, t: f64) -> EffectivePlane {
-        // Stage times are t0, t0 + h/2 (twice), t0 + h; rounding of (t − t0)/h is snapped.
-        const SNAP: f64 = 1e-9;
-        let s = if self.h > 0.0 {
-            2.0 * ((t - self.t0) / self.h).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        let (a, b, w) = if s <= 1.0 {
-            (&self.start, &self.mid, s)
-        } else {
-            (&self.mid, &self.end, s - 1.0)
-        };
-        if w < SNAP {
-            *a
-        } else if w > 1.0 - SNAP {
-            *b
-        } else {
-            EffectivePlane {
-                p_ER_E: a.p_ER_E.lerp(&b.p_ER_E, w),
-                n_R_E: Unit::new_normalize(a.n_R_E.lerp(&b.n_R_E, w)),
-                d_beta_y_dt: a.d_beta_y_dt + w * (b.d_beta_y_dt - a.d_beta_y_dt),
-                friction: a.friction + w * (b.friction - a.friction),
-            }
-        }
-    }
 }
 
 /// The rig's schedules over an interval that none of their rows cuts, each a linear
@@ -369,37 +316,16 @@ impl<T: Tire> Rig<T> {
     pub fn step_on<R: Road + ?Sized>(&mut self, contact: &mut RoadContact, road: &R, h: f64) {
         let t0 = self.time;
         let (a, b) = self.patch.get();
-        let pose_start = self.stage_pose(0.0);
+        let poses = [
+            self.stage_pose(0.0),
+            self.stage_pose(0.5 * h),
+            self.stage_pose(h),
+        ];
         // The previous step_on's end plane, unless something moved the rig or replaced the
         // plane since (then it is computed afresh at the current pose).
-        let mut start = match self.carried_plane.take() {
-            Some(plane) => plane,
-            None => contact.plane(road, &pose_start, a, b),
-        };
-        let pose_mid = self.stage_pose(0.5 * h);
-        let pose_end = self.stage_pose(h);
-        let mut mid = contact.plane(road, &pose_mid, a, b);
-        let mut end = contact.plane(road, &pose_end, a, b);
-        if contact.enveloper().is_some() && h > 0.0 {
-            // dβy/dt consistent with the path of βy over the step: the derivative of the
-            // parabola through the three values of tan βy (its Simpson integral over the
-            // step is exactly the change of tan βy), divided by 1 + tan² βy, instead of
-            // the enveloper's slope of the piecewise-linear node grid, which RK4 would
-            // sample at three points.
-            let t0 = forward_slope(&start, &pose_start);
-            let tm = forward_slope(&mid, &pose_mid);
-            let te = forward_slope(&end, &pose_end);
-            start.d_beta_y_dt = (-3.0 * t0 + 4.0 * tm - te) / h / (1.0 + t0 * t0);
-            mid.d_beta_y_dt = (te - t0) / h / (1.0 + tm * tm);
-            end.d_beta_y_dt = (t0 - 4.0 * tm + 3.0 * te) / h / (1.0 + te * te);
-        }
-        self.plane = PlanePath {
-            t0,
-            h,
-            start,
-            mid,
-            end,
-        };
+        let start = self.carried_plane.take();
+        self.plane = PlanePath::staged(contact, road, t0, h, &poses, a, b, start);
+        let end = *self.plane.end();
         if self.advance(h) {
             self.carried_plane = Some(end);
         }
@@ -751,14 +677,6 @@ impl<T: Tire> Rig<T> {
         out[head.len()..head.len() + 6].copy_from_slice(&o.belt_deflection);
         out[head.len() + 6..head.len() + 9].copy_from_slice(&o.contact_deflection);
     }
-}
-
-/// Forward slope tan βy of `plane` along the heading of `pose` (positive rising).
-fn forward_slope(plane: &EffectivePlane, pose: &WheelPose) -> f64 {
-    let x = pose.r_EC * Vec3::x();
-    let (hx, hy) = (x.x, x.y);
-    let n = plane.n_R_E;
-    -(n.x * hx + n.y * hy) / (n.z * (hx * hx + hy * hy).sqrt())
 }
 
 impl<T: Tire> System for RigSystem<'_, T> {
