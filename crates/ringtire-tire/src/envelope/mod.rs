@@ -421,14 +421,22 @@ impl Enveloper {
         }
         let node = self.nodes.slot_mut(n);
         let mut sum = 0.0;
-        let len = w as usize;
-        let contour = &self.contour[1..=len];
         for (j, (z, &slack)) in node[..nw].iter_mut().zip(&self.row_max).enumerate() {
-            // the row's fine points n + 1 … n + w and n − 1 … n − w, contiguous
-            let centre = self.fine.run(n, 1, j)[0];
-            let ahead = self.fine.run(n + 1, len, j);
-            let behind = self.fine.run_back(n - 1, len, j);
-            let best = scan(centre, slack, contour, ahead, behind);
+            // the row's fine points n − w … n + w, contiguous
+            let run = self.fine.run(n - w, 2 * w as usize + 1, j);
+            let (behind, ahead) = run.split_at(w as usize);
+            let mut best = ahead[0];
+            let pairs = behind.iter().rev().zip(&ahead[1..]);
+            for (&zl, (&b, &a)) in self.contour[1..].iter().zip(pairs) {
+                if zl >= slack - best {
+                    break;
+                }
+                // samples are finite: plain comparisons instead of NaN-aware max
+                let v = if b > a { b } else { a } - zl;
+                if v > best {
+                    best = v;
+                }
+            }
             *z = best;
             sum += best;
         }
@@ -579,37 +587,6 @@ struct Level {
     height: f64,
     sum: f64,
     moment: f64,
-}
-
-/// Candidates per block of the cam search.
-const SCAN_BLOCK: usize = 4;
-
-/// The largest `max(ahead[d], behind[d]) − contour[d]` and `centre` (seed Eq. 2 on one
-/// row; `contour` rises with d), scanned outward in blocks of SCAN_BLOCK offsets until
-/// the contour alone rules out the rest: with every sample ≤ `slack`, no offset with
-/// contour ≥ slack − best can win. A block is scanned whole once its first offset passes
-/// the test; its other offsets are candidates of the definition too, so the maximum is
-/// exact (and the block is branch-free).
-#[inline]
-fn scan(centre: f64, slack: f64, contour: &[f64], ahead: &[f64], behind: &[f64]) -> f64 {
-    let len = contour.len().min(ahead.len()).min(behind.len());
-    let (contour, ahead, behind) = (&contour[..len], &ahead[..len], &behind[..len]);
-    let mut best = centre;
-    let mut d = 0;
-    while d < len {
-        if contour[d] >= slack - best {
-            return best;
-        }
-        let end = (d + SCAN_BLOCK).min(len);
-        // samples are finite: plain comparisons instead of NaN-aware max
-        for k in d..end {
-            let (a, b) = (ahead[k], behind[k]);
-            let v = if a > b { a } else { b } - contour[k];
-            best = if v > best { v } else { best };
-        }
-        d = end;
-    }
-    best
 }
 
 /// Σ_j y_j·z_j over the rows, summed in antisymmetric pairs (y_(nw−1−j) = −y_j; the

@@ -96,13 +96,11 @@ impl Window {
 
 /// Per-row values over a sliding index window, each row stored twice in a row of twice
 /// the capacity, so that any run of up to `capacity()` consecutive indices of one row is
-/// one contiguous slice (the cam search scans such runs), and once more in descending
-/// index order, so that a run backwards is contiguous too.
+/// one contiguous slice (the cam search scans such runs).
 #[derive(Debug, Clone)]
 pub(crate) struct Runs {
     window: Window,
     data: Vec<f64>,
-    reversed: Vec<f64>,
 }
 
 impl Runs {
@@ -110,12 +108,7 @@ impl Runs {
     pub(crate) fn new(capacity: usize, rows: usize) -> Self {
         let window = Window::new(capacity, 0);
         let data = vec![0.0; 2 * window.capacity() * rows];
-        let reversed = data.clone();
-        Self {
-            window,
-            data,
-            reversed,
-        }
+        Self { window, data }
     }
 
     /// Number of indices the window can hold.
@@ -138,17 +131,10 @@ impl Runs {
     pub(crate) fn set_rows(&mut self, index: i64, value: impl Fn(usize) -> f64) {
         let cap = self.capacity();
         let o = index as usize & (cap - 1);
-        let r = cap - 1 - o;
-        let rows = self.data.chunks_exact_mut(2 * cap);
-        for (j, (row, back)) in rows
-            .zip(self.reversed.chunks_exact_mut(2 * cap))
-            .enumerate()
-        {
+        for (j, row) in self.data.chunks_exact_mut(2 * cap).enumerate() {
             let v = value(j);
             row[o] = v;
             row[o + cap] = v;
-            back[r] = v;
-            back[r + cap] = v;
         }
     }
 
@@ -162,19 +148,6 @@ impl Runs {
         let cap = self.capacity();
         let o = 2 * cap * j + (start as usize & (cap - 1));
         &self.data[o..o + len]
-    }
-
-    /// Values `j` at the `len` indices `start`, `start − 1`, … (all in the window),
-    /// contiguous.
-    #[inline]
-    pub(crate) fn run_back(&self, start: i64, len: usize, j: usize) -> &[f64] {
-        debug_assert!(
-            (self.window.lo..self.window.hi).contains(&start)
-                && start - len as i64 >= self.window.lo - 1
-        );
-        let cap = self.capacity();
-        let o = 2 * cap * j + (cap - 1 - (start as usize & (cap - 1)));
-        &self.reversed[o..o + len]
     }
 }
 
@@ -218,10 +191,5 @@ mod tests {
         }
         assert_eq!(r.run(3, 7, 1), &[-3.0, -4.0, -5.0, -6.0, -7.0, -8.0, -9.0]);
         assert_eq!(r.run(9, 1, 0), &[9.0]);
-        assert_eq!(
-            r.run_back(9, 8, 0),
-            &[9.0, 8.0, 7.0, 6.0, 5.0, 4.0, 3.0, 2.0]
-        );
-        assert_eq!(r.run_back(4, 3, 1), &[-4.0, -3.0, -2.0]);
     }
 }
