@@ -48,7 +48,7 @@ use crate::EffectivePlane;
 use nalgebra::Unit;
 use ringtire_core::{Rot3, Vec3};
 use ringtire_road::Road;
-use window::{Runs, Window};
+use window::Window;
 
 /// Fine interpolation points per road sample: the cam-height nodes are spaced
 /// `road_increment / FINE_PER_SAMPLE` apart.
@@ -129,7 +129,7 @@ pub struct Enveloper {
     /// Road samples per row, then (column n_width) their common value if every row's
     /// sample is the same, else NaN.
     samples: Window,
-    fine: Runs,
+    fine: Window,
     nodes: Window,
     /// Scratch for batch road sampling.
     xy: Vec<(f64, f64)>,
@@ -185,7 +185,7 @@ impl Enveloper {
             rows_yy: 0.0,
             parabola_weights: parabola_weights(params.n_length),
             samples,
-            fine: Runs::new(fine_span, nw),
+            fine: Window::new(fine_span, nw),
             nodes: Window::new(node_span, nw + 2),
             xy: vec![(0.0, 0.0); batch],
             z: vec![0.0; batch],
@@ -346,7 +346,10 @@ impl Enveloper {
                 let i = f.div_euclid(m);
                 let t = f.rem_euclid(m) as f64 / m as f64;
                 let (z0, z1) = (self.samples.slot(i), self.samples.slot(i + 1));
-                self.fine.set_rows(f, |j| z0[j] + t * (z1[j] - z0[j]));
+                let fine = self.fine.slot_mut(f);
+                for (j, z) in fine.iter_mut().enumerate() {
+                    *z = z0[j] + t * (z1[j] - z0[j]);
+                }
             }
         }
         for range in self.nodes.cover(n_lo..n_hi) {
@@ -419,26 +422,37 @@ impl Enveloper {
             (node[nw], node[nw + 1]) = (level.sum, level.moment);
             return;
         }
-        let node = self.nodes.slot_mut(n);
-        let mut sum = 0.0;
-        for (j, (z, &slack)) in node[..nw].iter_mut().zip(&self.row_max).enumerate() {
-            // the row's fine points n − w … n + w, contiguous
-            let run = self.fine.run(n - w, 2 * w as usize + 1, j);
-            let (behind, ahead) = run.split_at(w as usize);
-            let mut best = ahead[0];
-            let pairs = behind.iter().rev().zip(&ahead[1..]);
-            for (&zl, (&b, &a)) in self.contour[1..].iter().zip(pairs) {
-                if zl >= slack - best {
-                    break;
-                }
+        // All rows at once, outward from the node, until the contour alone rules out every
+        // row's remaining points: with each row's samples ≤ its slack, no offset with
+        // contour ≥ slack − best can win. A row whose own scan could have stopped earlier
+        // sees more candidates of the definition, so every maximum is exact.
+        let mut best = [0.0; MAX_CAMS];
+        let best = &mut best[..nw];
+        best.copy_from_slice(self.fine.slot(n));
+        let slack = &self.row_max[..nw];
+        for (d, &zl) in (1..=w).zip(&self.contour[1..]) {
+            let open = slack
+                .iter()
+                .zip(best.iter())
+                .fold(f64::NEG_INFINITY, |g, (&s, &b)| {
+                    let r = s - b;
+                    if r > g { r } else { g }
+                });
+            if zl >= open {
+                break;
+            }
+            let (ahead, behind) = (self.fine.slot(n + d), self.fine.slot(n - d));
+            for ((z, &a), &b) in best.iter_mut().zip(ahead).zip(behind) {
                 // samples are finite: plain comparisons instead of NaN-aware max
                 let v = if b > a { b } else { a } - zl;
-                if v > best {
-                    best = v;
-                }
+                *z = if v > *z { v } else { *z };
             }
-            *z = best;
-            sum += best;
+        }
+        let node = self.nodes.slot_mut(n);
+        let mut sum = 0.0;
+        for (z, &b) in node[..nw].iter_mut().zip(best.iter()) {
+            *z = b;
+            sum += b;
         }
         node[nw] = sum;
         node[nw + 1] = row_moment(&self.rows_y, &node[..nw]);

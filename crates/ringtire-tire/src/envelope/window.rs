@@ -94,63 +94,6 @@ impl Window {
     }
 }
 
-/// Per-row values over a sliding index window, each row stored twice in a row of twice
-/// the capacity, so that any run of up to `capacity()` consecutive indices of one row is
-/// one contiguous slice (the cam search scans such runs).
-#[derive(Debug, Clone)]
-pub(crate) struct Runs {
-    window: Window,
-    data: Vec<f64>,
-}
-
-impl Runs {
-    /// Runs of `rows` rows holding at least `capacity` consecutive indices.
-    pub(crate) fn new(capacity: usize, rows: usize) -> Self {
-        let window = Window::new(capacity, 0);
-        let data = vec![0.0; 2 * window.capacity() * rows];
-        Self { window, data }
-    }
-
-    /// Number of indices the window can hold.
-    pub(crate) fn capacity(&self) -> usize {
-        self.window.capacity()
-    }
-
-    /// Forget every index.
-    pub(crate) fn clear(&mut self) {
-        self.window.clear();
-    }
-
-    /// As [`Window::cover`].
-    pub(crate) fn cover(&mut self, need: Range<i64>) -> [Range<i64>; 2] {
-        self.window.cover(need)
-    }
-
-    /// Set every row's value at `index` to `value(j)`.
-    #[inline]
-    pub(crate) fn set_rows(&mut self, index: i64, value: impl Fn(usize) -> f64) {
-        let cap = self.capacity();
-        let o = index as usize & (cap - 1);
-        for (j, row) in self.data.chunks_exact_mut(2 * cap).enumerate() {
-            let v = value(j);
-            row[o] = v;
-            row[o + cap] = v;
-        }
-    }
-
-    /// Values `j` at the `len` indices from `start` (all in the window), contiguous.
-    #[inline]
-    pub(crate) fn run(&self, start: i64, len: usize, j: usize) -> &[f64] {
-        debug_assert!(
-            (self.window.lo..self.window.hi).contains(&start)
-                && start + len as i64 <= self.window.hi
-        );
-        let cap = self.capacity();
-        let o = 2 * cap * j + (start as usize & (cap - 1));
-        &self.data[o..o + len]
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -172,24 +115,5 @@ mod tests {
         // moving back re-enters slots that were overwritten
         assert_eq!(w.cover(-4..1), [-4..-2, 0..0]);
         assert_eq!(w.cover(20..22), [20..22, 0..0]);
-    }
-
-    #[test]
-    fn runs_are_contiguous_across_the_wrap() {
-        let mut r = Runs::new(8, 2);
-        assert_eq!(r.cover(-3..5), [-3..5, 0..0]);
-        for i in -3..5 {
-            r.set_rows(i, |j| if j == 0 { i as f64 } else { -i as f64 });
-        }
-        assert_eq!(
-            r.run(-3, 8, 0),
-            &[-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0]
-        );
-        assert_eq!(r.cover(2..10), [0..0, 5..10]);
-        for i in 5..10 {
-            r.set_rows(i, |j| if j == 0 { i as f64 } else { -i as f64 });
-        }
-        assert_eq!(r.run(3, 7, 1), &[-3.0, -4.0, -5.0, -6.0, -7.0, -8.0, -9.0]);
-        assert_eq!(r.run(9, 1, 0), &[9.0]);
     }
 }
