@@ -834,7 +834,13 @@ impl<T: Tire> Vehicle<T> {
         // S = A − B D⁻¹ Bᵀ, right-hand side f − B D⁻¹ g.
         for i in 0..4 {
             let (u, n) = (&path[i], path_norm[i]);
-            schur -= (self.corners[i].mass / n) * u * u.transpose();
+            // Only the lower triangle: the Cholesky factorisation reads no other element.
+            let su = (self.corners[i].mass / n) * u;
+            for k in 0..6 {
+                for r in k..6 {
+                    schur[(r, k)] -= su[r] * u[k];
+                }
+            }
             rhs -= (q_travel[i] / n) * u;
         }
         let accel = match schur.cholesky() {
