@@ -1,6 +1,6 @@
 //! Prints `ringtire_mf::bench::mf_evals_per_s()`: `cargo run --release -p ringtire-mf --example speed`.
 //! With an argument N, instead runs exactly N evaluations (for instruction counting; `trail N`:
-//! N calls of `forces_with_trail`); with
+//! N calls of `forces_with_trail`, `patch N` of `contact_patch`); with
 //! `chained`, prints the time per `forces` and per `forces_with_trail` call when each input
 //! depends on the previous output (as in the rigid ring's RK4 stages).
 use std::hint::black_box;
@@ -47,15 +47,20 @@ fn main() {
             println!("chained_us forces {forces:.4} forces_with_trail {with_trail:.4}");
         }
         Some(arg) => {
-            // `trail N`: N calls of `forces_with_trail` instead.
-            let (trail, arg) = match arg {
-                "trail" => (true, std::env::args().nth(2).unwrap_or_default()),
-                _ => (false, arg.to_string()),
+            // `trail N`: N calls of `forces_with_trail` instead; `patch N`: of `contact_patch`.
+            let (mode, arg) = match arg {
+                "trail" | "patch" => (arg, std::env::args().nth(2).unwrap_or_default()),
+                _ => ("forces", arg.to_string()),
             };
             let n: usize = arg.parse().expect("a number of evaluations or `chained`");
             let tyre = MagicFormula::from_file(path.as_ref()).unwrap();
             let mut sink = 0.0;
-            if trail {
+            if mode == "patch" {
+                for i in 0..n {
+                    let (a, b) = tyre.contact_patch(black_box(input(i).fz), 2.2e5);
+                    sink += a + b;
+                }
+            } else if mode == "trail" {
                 for i in 0..n {
                     let x = black_box(input(i));
                     let (r, t) = tyre.forces_with_trail(&x, x.alpha * 0.9);
