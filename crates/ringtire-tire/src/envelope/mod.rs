@@ -430,22 +430,25 @@ impl Enveloper {
         let best = &mut best[..nw];
         best.copy_from_slice(self.fine.slot(n));
         let slack = &self.row_max[..nw];
+        // the largest slack − best over the rows: the contour beyond which nothing can win
+        let mut open = (0..nw).fold(f64::NEG_INFINITY, |g, j| {
+            let r = slack[j] - best[j];
+            if r > g { r } else { g }
+        });
         for (d, &zl) in (1..=w).zip(&self.contour[1..]) {
-            let open = slack
-                .iter()
-                .zip(best.iter())
-                .fold(f64::NEG_INFINITY, |g, (&s, &b)| {
-                    let r = s - b;
-                    if r > g { r } else { g }
-                });
             if zl >= open {
                 break;
             }
-            let (ahead, behind) = (self.fine.slot(n + d), self.fine.slot(n - d));
-            for ((z, &a), &b) in best.iter_mut().zip(ahead).zip(behind) {
+            let (ahead, behind) = (&self.fine.slot(n + d)[..nw], &self.fine.slot(n - d)[..nw]);
+            open = f64::NEG_INFINITY;
+            for j in 0..nw {
                 // samples are finite: plain comparisons instead of NaN-aware max
+                let (a, b) = (ahead[j], behind[j]);
                 let v = if b > a { b } else { a } - zl;
-                *z = if v > *z { v } else { *z };
+                let z = if v > best[j] { v } else { best[j] };
+                best[j] = z;
+                let r = slack[j] - z;
+                open = if r > open { r } else { open };
             }
         }
         let node = self.nodes.slot_mut(n);
