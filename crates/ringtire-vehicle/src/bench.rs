@@ -131,7 +131,9 @@ pub fn vehicle_ring_rtf() -> f64 {
         let mut v = start.clone();
         let mut contacts = contacts.clone();
         for _ in 0..(1.0 / RING_STEP_S) as usize {
-            if v.step_on(RING_STEP_S, &controls, &road, &mut contacts).is_err() {
+            if v.step_on(RING_STEP_S, &controls, &road, &mut contacts)
+                .is_err()
+            {
                 break;
             }
         }

@@ -898,7 +898,16 @@ impl<T: Tire> Vehicle<T> {
             let c = self.sample.tire[i].contact;
             let poses = [pose(0.0), pose(0.5 * h), pose(h)];
             let start = carried.map(|p| p[i]);
-            PlanePath::staged(&mut contacts[i], road, self.time, h, &poses, c.a, c.b, start)
+            PlanePath::staged(
+                &mut contacts[i],
+                road,
+                self.time,
+                h,
+                &poses,
+                c.a,
+                c.b,
+                start,
+            )
         });
         self.step_along(h, controls, &paths)?;
         self.carried_planes = Some(paths.map(|p| *p.end()));
@@ -1145,7 +1154,8 @@ impl<T: Tire> Vehicle<T> {
     /// Update `planes` (FL, FR, RL, RR) to the effective road planes under the wheels at
     /// the current state: each wheel's `contacts` entry (enveloping model or single point)
     /// at the wheel's pose, with the contact-patch size of the last tire outputs. Call it
-    /// before each [`Self::step`].
+    /// before each [`Self::step`]; the plane is then held over the step (first order in
+    /// h; [`Self::step_on`] evaluates it at RK4's stage positions instead).
     pub fn update_planes<R: Road + ?Sized>(
         &self,
         road: &R,
