@@ -1,6 +1,7 @@
 //! Speed figures for `ringtire bench`.
 
 use crate::{InitialConditions, Maneuver, ManeuverConfig, Vehicle, VehicleFile, VehicleParams};
+use ringtire_control::SingleTrack;
 use ringtire_core::Stopwatch;
 use ringtire_mf::MagicFormula;
 use ringtire_tire::{EffectivePlane, MfSteady};
@@ -52,6 +53,7 @@ fn real_time_factor(mut run: impl FnMut() -> f64) -> f64 {
 pub struct MfRun {
     start: Vehicle<MfSteady>,
     config: ManeuverConfig,
+    model: SingleTrack,
     planes: [EffectivePlane; 4],
 }
 
@@ -64,6 +66,7 @@ impl MfRun {
         let planes = [EffectivePlane::level(0.0); 4];
         let start = Vehicle::new(params, MfSteady::new(mf), init, &planes).expect("vehicle builds");
         Self {
+            model: crate::linear::driver_model(&start, &planes),
             start,
             config,
             planes,
@@ -75,7 +78,7 @@ impl MfRun {
     pub fn run(&self, mut each: impl FnMut(&Vehicle<MfSteady>)) -> f64 {
         let mut v = self.start.clone();
         let mut driver =
-            Maneuver::new(&self.config, v.params(), &v.measurements()).expect("maneuver builds");
+            Maneuver::new(&self.config, &self.model, &v.measurements()).expect("maneuver builds");
         for _ in 0..(10.0 / STEP_S) as usize {
             let c = driver.controls(&v.measurements());
             v.step(STEP_S, &c, &self.planes).expect("finite run");

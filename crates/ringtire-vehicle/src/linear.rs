@@ -22,6 +22,7 @@ use crate::params::VehicleParams;
 use crate::steering::overall_ratio;
 use crate::vehicle::{GRAVITY, Vehicle};
 use nalgebra::{Matrix3, Vector3};
+use ringtire_control::SingleTrack;
 use ringtire_core::{Rot3, Vec3};
 use ringtire_tire::{EffectivePlane, Tire, TireInput};
 
@@ -187,5 +188,44 @@ pub fn steady_state_gradients<T: Tire>(
         path_term,
         roll,
         tire_only,
+    }
+}
+
+/// The linear single-track model of `vehicle` at its static, straight-running state on
+/// `planes`, for the lane-change driver's prediction: total mass, yaw inertia and CG (the
+/// unsprung masses as points at the wheel centres), the rear axle's cornering stiffness
+/// from the tire, and the front axle's effective stiffness C_f = m_f/(K + m_r/C_r) that
+/// gives the single-track model this vehicle's understeer gradient K (the steering,
+/// compliance and roll-steer effects of [`steady_state_gradients`] folded into the front
+/// axle; Gillespie 1992, ch. 6). `T` must be a tire without a state (the coefficients are
+/// steady-state slopes): build it with the steady-state MF of the run's .tir.
+pub fn driver_model<T: Tire>(vehicle: &Vehicle<T>, planes: &[EffectivePlane; 4]) -> SingleTrack {
+    let p = vehicle.params();
+    let m = vehicle.total_mass();
+    let l = p.mass.wheelbase;
+    let a = vehicle.total_cg_to_front_axle();
+    // Body x of the total CG relative to the sprung CG.
+    let x_cg = p.mass.cg_to_front_axle - a;
+    let yaw_inertia = p.mass.izz
+        + p.mass.mass * x_cg * x_cg
+        + (0..4)
+            .map(|i| {
+                let c = vehicle.corner(i);
+                c.mass * ((c.design.x - x_cg).powi(2) + c.design.y.powi(2))
+            })
+            .sum::<f64>();
+    let inputs = vehicle.tire_inputs(planes);
+    let rear_cornering = coefficients(vehicle.tire(), &inputs[2]).c_steer
+        + coefficients(vehicle.tire(), &inputs[3]).c_steer;
+    let understeer = steady_state_gradients(vehicle, planes).understeer;
+    let (m_front, m_rear) = (m * (l - a) / l, m * a / l);
+    SingleTrack {
+        mass: m,
+        yaw_inertia,
+        cg_to_front: a,
+        cg_to_rear: l - a,
+        front_cornering: m_front / (understeer + m_rear / rear_cornering),
+        rear_cornering,
+        steering_ratio: overall_ratio(&p.steering),
     }
 }

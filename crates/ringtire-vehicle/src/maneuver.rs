@@ -9,14 +9,12 @@
 //! Controllers are sampled with their own period and hold their output in between
 //! (zero-order hold).
 
-use crate::VehicleParams;
 use crate::error::VehicleError;
-use crate::steering::overall_ratio;
 use crate::table::Table;
 use crate::vehicle::Controls;
 use ringtire_control::{
-    AbsConfig, CircleFollower, LaneChange, LaneChangeFollower, Measurements, SlipThresholdAbs,
-    SpeedController,
+    AbsConfig, CircleFollower, LaneChange, LaneChangeFollower, Measurements, SingleTrack,
+    SlipThresholdAbs, SpeedController,
 };
 use serde::Deserialize;
 use std::path::PathBuf;
@@ -209,10 +207,11 @@ impl ManeuverConfig {
 }
 
 impl Maneuver {
-    /// Build the driver for `config` on a vehicle with `params`, starting at `initial`.
+    /// Build the driver for `config` on a vehicle whose linear single-track model is
+    /// `model` ([`crate::linear::driver_model`]), starting at `initial`.
     pub fn new(
         config: &ManeuverConfig,
-        params: &VehicleParams,
+        model: &SingleTrack,
         initial: &Measurements,
     ) -> Result<Self, VehicleError> {
         let period = config.controller_period_s;
@@ -267,8 +266,8 @@ impl Maneuver {
                     initial.position,
                     initial.yaw,
                     *radius_m,
-                    params.mass.wheelbase,
-                    overall_ratio(&params.steering),
+                    model.wheelbase(),
+                    model.steering_ratio,
                     period,
                 );
                 f.preview_time = *preview_s;
@@ -294,18 +293,30 @@ impl Maneuver {
                         expected: "finite values, length_m > 0 and preview_s > 0".into(),
                     });
                 }
+                let physical = [
+                    model.mass,
+                    model.yaw_inertia,
+                    model.cg_to_front,
+                    model.cg_to_rear,
+                    model.front_cornering,
+                    model.rear_cornering,
+                    model.steering_ratio,
+                ]
+                .iter()
+                .all(|v| v.is_finite() && *v > 0.0);
+                if !physical {
+                    return Err(VehicleError::BadParameter {
+                        key: "maneuver.steering".into(),
+                        value: model.front_cornering,
+                        expected: "a car whose single-track model (the lane-change driver's) has positive mass, inertia, axle distances and axle cornering stiffnesses".into(),
+                    });
+                }
                 let path = LaneChange {
                     start: *start_m,
                     length: *length_m,
                     offset: *offset_m,
                 };
-                Steering::LaneChange(LaneChangeFollower::new(
-                    path,
-                    *preview_s,
-                    params.mass.wheelbase,
-                    overall_ratio(&params.steering),
-                    period,
-                ))
+                Steering::LaneChange(LaneChangeFollower::new(path, *preview_s, *model, period))
             }
         };
         let brake = match &config.brake {

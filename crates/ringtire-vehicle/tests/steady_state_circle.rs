@@ -4,7 +4,7 @@
 mod common;
 use common::*;
 use ringtire_tire::Tire;
-use ringtire_vehicle::linear::steady_state_gradients;
+use ringtire_vehicle::linear::{driver_model, steady_state_gradients};
 use ringtire_vehicle::steering::overall_ratio;
 use ringtire_vehicle::{GRAVITY, Maneuver, ManeuverConfig, Vehicle};
 
@@ -28,7 +28,7 @@ pub fn run_circle<T: Tire>(mut v: Vehicle<T>, duration: f64) -> CircleRun {
         "test",
     )
     .unwrap();
-    let mut driver = Maneuver::new(&cfg, v.params(), &v.measurements()).unwrap();
+    let mut driver = Maneuver::new(&cfg, &driver_model(&v, &flat()), &v.measurements()).unwrap();
     let ratio = overall_ratio(&v.params().steering);
     let (i_sw, i_roll) = (channel(&v, "steering_wheel_angle"), channel(&v, "roll"));
     let mut s = vec![0.0; v.channels().len()];

@@ -37,10 +37,12 @@ pub fn build(scenario: &Scenario, road: RoadChoice) -> Result<Setup, SimError> {
             "needs model = \"rigid_ring\" on kind = \"rig\"",
         ));
     }
+    let steady = MfSteady::new(mf.clone());
     match tire_section.model {
         TireModel::MfSteady => dispatch(
             scenario,
             MfSteady::new(mf),
+            steady,
             road,
             contact,
             None,
@@ -49,6 +51,7 @@ pub fn build(scenario: &Scenario, road: RoadChoice) -> Result<Setup, SimError> {
         TireModel::MfRelaxed => dispatch(
             scenario,
             MfRelaxed::new(mf),
+            steady,
             road,
             contact,
             None,
@@ -70,15 +73,17 @@ pub fn build(scenario: &Scenario, road: RoadChoice) -> Result<Setup, SimError> {
             } else {
                 None
             };
-            dispatch(scenario, ring, road, contact, modal, &mut warnings)
+            dispatch(scenario, ring, steady, road, contact, modal, &mut warnings)
         }
     }
 }
 
-/// Build the kind's experiment with tire model `T` (and the rig's modal channels).
+/// Build the kind's experiment with tire model `T` (and the rig's modal channels;
+/// `steady`, the steady-state MF of the same .tir, for the vehicle driver's model).
 fn dispatch<T: Tire + Clone + 'static>(
     scenario: &Scenario,
     tire: T,
+    steady: MfSteady,
     road: AnyRoad,
     contact: RoadContact,
     modal: Option<ModalFilter>,
@@ -87,7 +92,7 @@ fn dispatch<T: Tire + Clone + 'static>(
     let warnings = std::mem::take(warnings);
     match scenario.scenario.kind {
         Kind::Rig => rig::build(scenario, tire, road, contact, modal, warnings),
-        Kind::Vehicle => vehicle::build(scenario, tire, road, contact, warnings),
+        Kind::Vehicle => vehicle::build(scenario, tire, steady, road, contact, warnings),
     }
 }
 

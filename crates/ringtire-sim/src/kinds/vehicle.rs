@@ -6,7 +6,8 @@
 use ringtire_core::Channel;
 use ringtire_road::AnyRoad;
 use ringtire_tire::envelope::RoadContact;
-use ringtire_tire::{EffectivePlane, Tire};
+use ringtire_tire::{EffectivePlane, MfSteady, Tire};
+use ringtire_vehicle::linear::driver_model;
 use ringtire_vehicle::{
     InitialConditions, Maneuver, ManeuverConfig, Vehicle, VehicleSection, WHEELS, load_vehicle,
 };
@@ -123,6 +124,7 @@ impl<T: Tire> Experiment for VehicleExperiment<T> {
 pub fn build<T: Tire + Clone + 'static>(
     scenario: &Scenario,
     tire: T,
+    steady: MfSteady,
     road: AnyRoad,
     contact: RoadContact,
     warnings: Vec<String>,
@@ -139,8 +141,13 @@ pub fn build<T: Tire + Clone + 'static>(
     // Find the wheel positions on level planes, then start on the road under them.
     let level = [EffectivePlane::level(0.0); 4];
     let probe = Vehicle::new(params.clone(), tire.clone(), init, &level).map_err(invalid)?;
+    // The driver's single-track model: the same car on the steady-state MF of the .tir.
+    let model = driver_model(
+        &Vehicle::new(params.clone(), steady, init, &level).map_err(invalid)?,
+        &level,
+    );
     let mut exp = VehicleExperiment {
-        maneuver: Maneuver::new(&maneuver_config, probe.params(), &probe.measurements())
+        maneuver: Maneuver::new(&maneuver_config, &model, &probe.measurements())
             .map_err(|e| scenario.invalid("maneuver", e.to_string()))?,
         vehicle: probe,
         road,
