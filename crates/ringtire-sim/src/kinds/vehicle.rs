@@ -46,18 +46,9 @@ struct VehicleExperiment<T: Tire> {
     maneuver: Maneuver,
     road: AnyRoad,
     contacts: [RoadContact; 4],
-    planes: [EffectivePlane; 4],
     stepped: bool,
     /// Warnings from the construction (tire file, road), in front of the vehicle's own.
     warnings: Vec<String>,
-}
-
-impl<T: Tire> VehicleExperiment<T> {
-    /// The effective planes under the wheels at the current state.
-    fn update_planes(&mut self) {
-        self.vehicle
-            .update_planes(&self.road, &mut self.contacts, &mut self.planes);
-    }
 }
 
 impl<T: Tire> Experiment for VehicleExperiment<T> {
@@ -71,8 +62,9 @@ impl<T: Tire> Experiment for VehicleExperiment<T> {
 
     fn step(&mut self, h: f64) -> Result<(), ModelError> {
         let controls = self.maneuver.controls(&self.vehicle.measurements());
-        self.update_planes();
-        self.vehicle.step(h, &controls, &self.planes)?;
+        // The road planes at RK4's stage positions of each wheel (docs/vehicle.md).
+        self.vehicle
+            .step_on(h, &controls, &self.road, &mut self.contacts)?;
         self.stepped = true;
         Ok(())
     }
@@ -146,18 +138,19 @@ pub fn build<T: Tire + Clone + 'static>(
         &Vehicle::new(params.clone(), steady, init, &level).map_err(invalid)?,
         &level,
     );
-    let mut exp = VehicleExperiment {
-        maneuver: Maneuver::new(&maneuver_config, &model, &probe.measurements())
-            .map_err(|e| scenario.invalid("maneuver", e.to_string()))?,
-        vehicle: probe,
+    let maneuver = Maneuver::new(&maneuver_config, &model, &probe.measurements())
+        .map_err(|e| scenario.invalid("maneuver", e.to_string()))?;
+    let mut contacts = std::array::from_fn(|_| contact.clone());
+    let mut planes = level;
+    probe.update_planes(&road, &mut contacts, &mut planes);
+    let exp = VehicleExperiment {
+        vehicle: Vehicle::new(params, tire, init, &planes).map_err(invalid)?,
+        maneuver,
         road,
-        contacts: std::array::from_fn(|_| contact.clone()),
-        planes: level,
+        contacts,
         stepped: false,
         warnings,
     };
-    exp.update_planes();
-    exp.vehicle = Vehicle::new(params, tire, init, &exp.planes).map_err(invalid)?;
     Ok(Setup {
         experiment: Box::new(exp),
         time_channels: TIME_CHANNELS.iter().map(|s| s.to_string()).collect(),
