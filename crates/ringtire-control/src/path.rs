@@ -165,6 +165,22 @@ impl SingleTrack {
         self.cg_to_front + self.cg_to_rear
     }
 
+    /// True when every parameter is finite and positive (a car whose understeer is so
+    /// negative that no front stiffness reproduces it has none).
+    pub fn is_physical(&self) -> bool {
+        [
+            self.mass,
+            self.yaw_inertia,
+            self.cg_to_front,
+            self.cg_to_rear,
+            self.front_cornering,
+            self.rear_cornering,
+            self.steering_ratio,
+        ]
+        .iter()
+        .all(|v| v.is_finite() && *v > 0.0)
+    }
+
     /// d/dt of x = (y, ψ, v, r) at forward speed `speed` [m/s] and road-wheel steer
     /// `steer` [rad]; axle slip angles α = (v ± l·r)/V − δ, lateral forces −C·α.
     fn rate(&self, x: [f64; 4], speed: f64, steer: f64) -> [f64; 4] {

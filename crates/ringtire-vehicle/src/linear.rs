@@ -38,6 +38,9 @@ pub struct LinearGradients {
     pub roll: f64,
     /// Tire-only understeer (m_f g/C_f − m_r g/C_r) [rad/(m/s²)], for the breakdown.
     pub tire_only: f64,
+    /// Cornering stiffness of the front and rear axle's tires (both wheels, ∂Fy/∂δ at the
+    /// static loads) [N/rad].
+    pub axle_cornering: [f64; 2],
 }
 
 /// Small-slip coefficients of one tire at its static state.
@@ -180,14 +183,17 @@ pub fn steady_state_gradients<T: Tire>(
     };
     let understeer = solve(1.0, 0.0);
     let path_term = solve(0.0, 1.0);
-    let cf = 2.0 * coef[0].c_steer;
-    let cr = 2.0 * coef[2].c_steer;
-    let tire_only = m * b_t / l / cf - m * a_t / l / cr;
+    let axle_cornering = [
+        coef[0].c_steer + coef[1].c_steer,
+        coef[2].c_steer + coef[3].c_steer,
+    ];
+    let tire_only = m * b_t / l / axle_cornering[0] - m * a_t / l / axle_cornering[1];
     LinearGradients {
         understeer,
         path_term,
         roll,
         tire_only,
+        axle_cornering,
     }
 }
 
@@ -214,17 +220,15 @@ pub fn driver_model<T: Tire>(vehicle: &Vehicle<T>, planes: &[EffectivePlane; 4])
                 c.mass * ((c.design.x - x_cg).powi(2) + c.design.y.powi(2))
             })
             .sum::<f64>();
-    let inputs = vehicle.tire_inputs(planes);
-    let rear_cornering = coefficients(vehicle.tire(), &inputs[2]).c_steer
-        + coefficients(vehicle.tire(), &inputs[3]).c_steer;
-    let understeer = steady_state_gradients(vehicle, planes).understeer;
+    let linear = steady_state_gradients(vehicle, planes);
+    let rear_cornering = linear.axle_cornering[1];
     let (m_front, m_rear) = (m * (l - a) / l, m * a / l);
     SingleTrack {
         mass: m,
         yaw_inertia,
         cg_to_front: a,
         cg_to_rear: l - a,
-        front_cornering: m_front / (understeer + m_rear / rear_cornering),
+        front_cornering: m_front / (linear.understeer + m_rear / rear_cornering),
         rear_cornering,
         steering_ratio: overall_ratio(&p.steering),
     }

@@ -293,18 +293,7 @@ impl Maneuver {
                         expected: "finite values, length_m > 0 and preview_s > 0".into(),
                     });
                 }
-                let physical = [
-                    model.mass,
-                    model.yaw_inertia,
-                    model.cg_to_front,
-                    model.cg_to_rear,
-                    model.front_cornering,
-                    model.rear_cornering,
-                    model.steering_ratio,
-                ]
-                .iter()
-                .all(|v| v.is_finite() && *v > 0.0);
-                if !physical {
+                if !model.is_physical() {
                     return Err(VehicleError::BadParameter {
                         key: "maneuver.steering".into(),
                         value: model.front_cornering,
