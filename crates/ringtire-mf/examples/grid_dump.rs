@@ -110,6 +110,7 @@ fn run(mut sink: impl FnMut(&[f64])) {
                                                 o.sigma_x,
                                                 o.sigma_y,
                                             ]);
+                                            assert_eq!(v.len(), NAMES.len(), "a value per name");
                                             sink(&v);
                                         }
                                     }
@@ -158,6 +159,12 @@ fn main() {
                 worst_abs[i] = worst_abs[i].max((a - b).abs());
             }
         });
+        assert_eq!(
+            old.read(&mut [0u8; 1])
+                .expect("read the old build's output"),
+            0,
+            "the old build's output is longer"
+        );
         println!("{total} values, {same} bit-identical");
         for (i, name) in NAMES.iter().enumerate() {
             let (rel, a, b) = worst[i];

@@ -9,7 +9,7 @@
 //! loops over the lanes vectorise and their dependency chains overlap.
 //!
 //! Accuracy 1–3 ulp: within 1e-16 + 2.3e-16·|f| of `f64`'s (atan(√(tan² x + r)) within
-//! 2 ulp of its composition in `f64`), tested on dense grids below. Method: textbook
+//! 2 ulp of the value plus 1 ulp of x of its composition in `f64`), tested on dense grids below. Method: textbook
 //! argument reduction, then polynomial kernels fitted
 //! (near-minimax Chebyshev, 60 digits) by `tools/fit_lanes.py`; its output, with the f64
 //! check of each kernel, is `tools/fit_lanes.out`.
@@ -19,7 +19,7 @@
 //!   product exact for |k| < 2²⁰), then sin r = r + r³ S(r²) and the quadrant k mod 4; where
 //!   the quadrant asks for cos r, it is 1 − 2 sin²(r/2) (one polynomial for every lane, no
 //!   second kernel). Lanes beyond |x| = 10⁵ (never in the Magic Formula) are redone by `f64`.
-//!   tan keeps cos r = 1 − r²/2 + r⁴ C(r²) next to sin r.
+//!   The ratio n/d of the equivalent slips keeps cos r = 1 − r²/2 + r⁴ C(r²) next to sin r.
 //! - atan(√(tan² x + r)) (the equivalent slip angles): tan x = n/d from the sine and cosine
 //!   kernels, then atan(√(n² + r d²)/|d|) by the atan kernel's ranges applied to the ratio.
 
@@ -28,9 +28,10 @@ use std::f64::consts::{FRAC_2_PI, FRAC_PI_4};
 use wide::{f64x4, u64x4};
 
 // Kernel coefficients, ascending powers of u = t² (atan) or r² (sin, cos): tools/fit_lanes.out.
-// atan's ten reach 0.78 of the bound above on the test grid's range (2.8 ulp against a
-// long-double reference at worst, where eleven gave 0.66 and 2.2 ulp, for 40 instructions
-// more per Magic Formula evaluation).
+// atan's ten coefficients (eleven until session 4, 40 instructions more per Magic Formula
+// evaluation) keep the composed atan within the bound above on the test grid's range; a
+// one-off check against a long-double reference (not in the repository) gave 2.8 ulp at
+// worst, against 2.2 with eleven.
 const ATAN_P: [f64; 10] = [
     -0.3333333333333325,
     0.19999999999898407,
@@ -59,7 +60,7 @@ const COS_P: [f64; 6] = [
     2.08761462684032e-09,
     -1.1382632425521717e-11,
 ];
-/// π/2 = PIO2_1 + PIO2_2 within 3.6e-27 (PIO2_1: 33 bits, so k·PIO2_1 is exact for
+/// π/2 = PIO2_1 + PIO2_2 within 3.52e-27 (`tools/fit_lanes.out`) (PIO2_1: 33 bits, so k·PIO2_1 is exact for
 /// |k| < 2²⁰; r is then within 1e-21 for |x| ≤ [`REDUCE_MAX`]).
 const PIO2_1: f64 = 1.5707963267341256;
 const PIO2_2: f64 = 6.077100506506192e-11;
@@ -103,7 +104,7 @@ fn estrin10(c: &[f64; 10], u: V) -> V {
 /// Six coefficients: the pairs as in [`estrin10`], then Horner's scheme in u² over the three
 /// (as deep as Estrin's u⁴ level, without u⁴: two operations fewer).
 #[inline(always)]
-fn estrin6(c: &[f64; 6], u: V) -> V {
+fn pairs_horner6(c: &[f64; 6], u: V) -> V {
     let k = |i: usize| splat(c[i]);
     let u2 = u * u;
     let (a0, a1, a2) = (k(0) + k(1) * u, k(2) + k(3) * u, k(4) + k(5) * u);
@@ -151,14 +152,14 @@ fn reduce(x: V) -> (V, u64x4) {
 /// sin r for |r| ≤ π/4.
 #[inline(always)]
 fn sine(r: V) -> V {
-    r + r * (r * r) * estrin6(&SIN_P, r * r)
+    r + r * (r * r) * pairs_horner6(&SIN_P, r * r)
 }
 
 /// (sin r, cos r) for |r| ≤ π/4.
 #[inline(always)]
 fn kernels(r: V) -> (V, V) {
     let u = r * r;
-    let c = splat(1.0) - splat(0.5) * u + u * u * estrin6(&COS_P, u);
+    let c = splat(1.0) - splat(0.5) * u + u * u * pairs_horner6(&COS_P, u);
     (sine(r), c)
 }
 

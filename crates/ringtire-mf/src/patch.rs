@@ -48,7 +48,7 @@ pub(crate) fn half_length_width(
 const CBRT_GUESS: u64 = 0x2A9F_7893_782D_A1CE;
 
 /// ∛x: the guess from x's bits, two steps of Halley's iteration y·(y³ + 2x)/(2y³ + x)
-/// (error 3.2 % → 4e-5 → 6e-15) and one of Newton's, about 25 instructions with three
+/// (error 3.2 % → 2.1e-5 → 6.2e-15) and one of Newton's, about 25 instructions with three
 /// divisions where `f64::cbrt` takes some 150: within 0.73 ulp of ∛x (1 ulp of `f64::cbrt`,
 /// tested). Outside [1e-300, 1e300] (0, subnormal, ∞, NaN, where y³ could overflow)
 /// `f64::cbrt`.

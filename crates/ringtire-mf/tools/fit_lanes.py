@@ -34,7 +34,7 @@ def estrin(cs, u):
 
 
 def pairs_horner(cs, u):
-    """Six coefficients as `lanes::estrin6` evaluates them: pairs, then Horner's scheme in u^2."""
+    """Six coefficients as `lanes::pairs_horner6` evaluates them: pairs, then Horner's scheme in u^2."""
     a = [cs[2 * i] + cs[2 * i + 1] * u for i in range(len(cs) // 2)]
     p = a[-1]
     for ai in reversed(a[:-1]):
@@ -80,7 +80,7 @@ e = max(abs(float(mp.cos(r)) - (1 - r * r / 2 + r ** 4 * pairs_horner(out["COS"]
 print(f"// cos kernel on (0, pi/4]: max abs error vs mpmath {e:.2e}")
 
 # pi/2 split for the Cody-Waite reduction: a 33-bit leading part, so k*P1 is exact for
-# |k| < 2^20, and the rest rounded to f64 (|k*(P1 + P2) - k*pi/2| < 2^20 * 3.6e-27).
+# |k| < 2^20, and the rest rounded to f64 (|k*(P1 + P2) - k*pi/2| < 2^20 * 3.52e-27).
 x = mp.pi / 2
 m, ex = mp.frexp(x)
 p1 = mp.ldexp(mp.floor(mp.ldexp(m, 33)), ex - 33)

@@ -15,8 +15,9 @@ const AXLE_HEIGHT_M: f64 = 0.292748;
 /// Simulated time [s]: the cleat at x = 1 m is met at ≈ 0.08 s, the response rings out.
 const DURATION_S: f64 = 0.6;
 
-/// Recording interval [s], a multiple of every step compared.
-const SAMPLE_S: f64 = 1.5e-3;
+/// Recording interval [s], a multiple of every step compared (the bench step and the
+/// 0.25 ms reference).
+const SAMPLE_S: f64 = STEP_S;
 
 /// Channels compared: hub fx, fy, fz, mx, mz (ISO-C) and the rim spin.
 const CHANNELS: [&str; 6] = ["fx", "fy", "fz", "mx", "mz", "omega"];

@@ -382,8 +382,10 @@ fn bad_parameters_and_inputs_are_rejected_or_harmless() {
 /// every fine point within the reach of `h − z_low` (seed Eq. 2, no pruning); a cam
 /// between fine points is interpolated linearly. Every cam height must agree to 1e-12 m
 /// on a rough road (ISO 8608 class C, both tracks across the rows), on the oblique
-/// cleat and on the cleat laid on the rough road, driving forwards at the rig's and the
-/// vehicle's update distances, backwards, standing and jumping.
+/// cleat and on the cleat laid on the rough road, driving forwards by the distances
+/// between enveloper updates (`step_on` updates at each half step: 39 km/h over half a
+/// 1 ms and a 1.5 ms rig step, 5.4 and 4.1 mm; 80 km/h over half a 2 ms and a 1 ms
+/// vehicle step, 22 and 11 mm), backwards, standing and jumping.
 #[test]
 fn cam_heights_equal_the_brute_force_maximum() {
     use ringtire_road::iso8608::Iso8608;
@@ -421,7 +423,7 @@ fn cam_heights_equal_the_brute_force_maximum() {
                 .fold(f64::NEG_INFINITY, f64::max)
         };
         let moves = [
-            0.0054, 0.0054, 0.022, 0.0, -0.0031, 0.0054, 0.3, 0.022, 0.0011,
+            0.0054, 0.0054, 0.022, 0.0, -0.0031, 0.0054, 0.3, 0.022, 0.0011, 0.0041, 0.011,
         ];
         let mut x = 0.55;
         let mut z = vec![0.0; nw * nl];

@@ -102,8 +102,9 @@ pub fn vehicle_mf_rtf() -> f64 {
 }
 
 /// Step of the rigid-ring benchmark [s]: the vehicle integrates each tire's state, rim
-/// spin and wheel travel with RK4 over its step, and halving it changes a step steer by
-/// < 0.1 % RMS and hard braking by < 0.25 % RMS (`tests/ring_step.rs`, `docs/vehicle.md`).
+/// spin and wheel travel with RK4 over its step; halving it was measured to change a step
+/// steer by 0.078 % RMS and hard braking by 0.23 % RMS (`docs/vehicle.md`; the limit of
+/// `tests/ring_step.rs` is 1 %).
 const RING_STEP_S: f64 = 2e-3;
 
 /// Real-time factor of the default vehicle on four rigid-ring tires (TNO 205/60R15) with

@@ -216,7 +216,8 @@ struct HeldTravel {
 /// One wheel's tire state, rim spin ω, travel s and travel rate (packed last, in that
 /// order) as an ODE over a vehicle step, the way the fixed-axle rig integrates the tire:
 /// the body moves at its start-of-step velocity and the wheel centre on its travel path
-/// (orientation and road plane held), the wind-up spring and the road act on the rim
+/// (orientation held, the road plane along the step's `PlanePath`), the wind-up spring and
+/// the road act on the rim
 /// through the tire's spin moment, the brake is a friction torque opposing the spin, and a
 /// locked rim stays at ω = 0. The unsprung mass is integrated with its tire: its
 /// anti-phase mode against the belt (≈ 90 Hz) is unstable with a 2 ms explicit coupling.
@@ -879,7 +880,8 @@ impl<T: Tire> Vehicle<T> {
     /// body moving on at its velocity) with the contact patch of the last tire outputs,
     /// and interpolated in between, as on the fixed-axle rig (`Rig::step_on`). The end
     /// planes are the next step's start planes, so each step updates every enveloper
-    /// twice. A tire without a state sees the start plane.
+    /// twice. A tire without a state is evaluated once per step: it gets the plane under
+    /// the wheel now ([`Self::update_planes`] and [`Self::step`]).
     pub fn step_on<R: Road + ?Sized>(
         &mut self,
         h: f64,
@@ -887,6 +889,11 @@ impl<T: Tire> Vehicle<T> {
         road: &R,
         contacts: &mut [RoadContact; 4],
     ) -> Result<(), VehicleError> {
+        if <T::State as OdeState>::LEN == 0 {
+            let mut planes = [EffectivePlane::level(0.0); 4];
+            self.update_planes(road, contacts, &mut planes);
+            return self.step(h, controls, &planes);
+        }
         let now = self.tire_inputs(&[EffectivePlane::level(0.0); 4]);
         let carried = self.carried_planes.take();
         let paths: [PlanePath; 4] = std::array::from_fn(|i| {
@@ -1043,7 +1050,8 @@ impl<T: Tire> Vehicle<T> {
         self.check_finite()
     }
 
-    /// Advance wheel `i`'s tire state and rim spin over `h` (RK4 on [`WheelSystem`]), then
+    /// Advance wheel `i`'s tire state, rim spin and travel over `h` (RK4 on
+    /// [`WheelSystem`]), then
     /// lock or release the brake as the fixed-axle rig does: a rim whose spin crosses zero
     /// (or would within a step of full brake deceleration) is held at exactly ω = 0 while
     /// the torque needed to hold it stays within the brake's capacity.

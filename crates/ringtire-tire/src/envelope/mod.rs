@@ -419,7 +419,8 @@ impl Enveloper {
         if let Some(level) = self.level {
             let node = self.nodes.slot_mut(n);
             node[..nw].fill(level.height);
-            (node[nw], node[nw + 1]) = (level.sum, level.moment);
+            // a level road has no camber moment (row_moment of equal heights is zero)
+            (node[nw], node[nw + 1]) = (level.sum, 0.0);
             return;
         }
         // All rows at once, outward from the node, until the contour alone rules out every
@@ -473,7 +474,6 @@ impl Enveloper {
             height: z,
             // the sum as the search's loop forms it, so the result is the same
             sum: self.rows_y.iter().fold(0.0, |s, _| s + z),
-            moment: 0.0,
         });
         if self.level.is_none() {
             let stepped = was_rough && self.reach_range == Some((range.0 - 1, range.1 - 1));
@@ -598,12 +598,11 @@ fn parabola_weights(n: usize) -> Vec<f64> {
 }
 
 /// The road samples within a node's reach are all `height`: every row's cam height is
-/// `height`, and `sum`, `moment` are that node's row sum and y-moment (zero).
+/// `height`, and `sum` is that node's row sum (its y-moment is zero).
 #[derive(Debug, Clone, Copy)]
 struct Level {
     height: f64,
     sum: f64,
-    moment: f64,
 }
 
 /// Σ_j y_j·z_j over the rows, summed in antisymmetric pairs (y_(nw−1−j) = −y_j; the
