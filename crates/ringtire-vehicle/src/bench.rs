@@ -107,40 +107,73 @@ pub fn vehicle_mf_rtf() -> f64 {
 /// `tests/ring_step.rs` is 1 %).
 const RING_STEP_S: f64 = 2e-3;
 
-/// Real-time factor of the default vehicle on four rigid-ring tires (TNO 205/60R15) with
-/// the 3D tandem-cam enveloping model on every wheel, on the ISO 8608 "bad asphalt" road
-/// (class C), 80 km/h held, light steer, step 2 ms with the road planes at RK4's stage
-/// positions ([`Vehicle::step_on`]), 1 s runs repeated for about 1.5 s
-/// (each from a copy of the vehicle and its enveloping contacts built before the clock
-/// starts); simulated s per CPU s of the measuring thread (else per wall s).
-pub fn vehicle_ring_rtf() -> f64 {
-    use ringtire_road::iso8608::Iso8608;
-    use ringtire_tire::envelope::{EnvelopeParams, RoadContact};
-    let (params, mf, init) = default_setup();
-    let cams = EnvelopeParams::from_tir(mf.params()).expect("embedded .tir cams are valid");
-    let tire = ringtire_tire::RigidRing::new(mf, &ringtire_tire::RingOverrides::default())
-        .expect("ring tire builds");
-    let road = Iso8608::bad_asphalt(1).generate();
-    let flat = [EffectivePlane::level(0.0); 4];
-    let controls = crate::Controls {
-        steering_wheel_angle: 0.1,
-        throttle: 0.15,
-        ..Default::default()
-    };
-    let start = Vehicle::new(params, tire, init, &flat).expect("vehicle builds");
-    let contacts: [RoadContact; 4] = std::array::from_fn(|i| {
-        RoadContact::enveloping(cams, start.tire_outputs()[i].contact.b).expect("enveloper builds")
-    });
-    real_time_factor(|| {
-        let mut v = start.clone();
-        let mut contacts = contacts.clone();
+/// The `vehicle_ring_rtf` run: the default vehicle on four rigid-ring tires (TNO
+/// 205/60R15) with the 3D tandem-cam enveloping model on every wheel, on the ISO 8608 "bad
+/// asphalt" road (class C), 80 km/h held, light steer, step 2 ms with the road planes at
+/// RK4's stage positions ([`Vehicle::step_on`]); the vehicle and its enveloping contacts
+/// are built once, each run starts from copies of them.
+pub struct RingRun {
+    start: Vehicle<ringtire_tire::RigidRing>,
+    contacts: [ringtire_tire::envelope::RoadContact; 4],
+    road: ringtire_road::TrackProfile,
+    controls: crate::Controls,
+}
+
+impl RingRun {
+    /// Build the vehicle, its contacts and the road (outside any clock).
+    pub fn new() -> Self {
+        use ringtire_road::iso8608::Iso8608;
+        use ringtire_tire::envelope::{EnvelopeParams, RoadContact};
+        let (params, mf, init) = default_setup();
+        let cams = EnvelopeParams::from_tir(mf.params()).expect("embedded .tir cams are valid");
+        let tire = ringtire_tire::RigidRing::new(mf, &ringtire_tire::RingOverrides::default())
+            .expect("ring tire builds");
+        let road = Iso8608::bad_asphalt(1).generate();
+        let flat = [EffectivePlane::level(0.0); 4];
+        let controls = crate::Controls {
+            steering_wheel_angle: 0.1,
+            throttle: 0.15,
+            ..Default::default()
+        };
+        let start = Vehicle::new(params, tire, init, &flat).expect("vehicle builds");
+        let contacts: [RoadContact; 4] = std::array::from_fn(|i| {
+            RoadContact::enveloping(cams, start.tire_outputs()[i].contact.b)
+                .expect("enveloper builds")
+        });
+        Self {
+            start,
+            contacts,
+            road,
+            controls,
+        }
+    }
+
+    /// One 1 s run from copies of the built vehicle and contacts, calling `each` after
+    /// every step; returns the simulated time [s].
+    pub fn run(&self, mut each: impl FnMut(&Vehicle<ringtire_tire::RigidRing>)) -> f64 {
+        let mut v = self.start.clone();
+        let mut contacts = self.contacts.clone();
         for _ in 0..(1.0 / RING_STEP_S) as usize {
-            if v.step_on(RING_STEP_S, &controls, &road, &mut contacts)
+            if v.step_on(RING_STEP_S, &self.controls, &self.road, &mut contacts)
                 .is_err()
             {
                 break;
             }
+            each(&v);
         }
         v.time()
-    })
+    }
+}
+
+impl Default for RingRun {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Real-time factor of [`RingRun`] (1 s runs repeated for about 1.5 s); simulated s per
+/// CPU s of the measuring thread (else per wall s).
+pub fn vehicle_ring_rtf() -> f64 {
+    let bench = RingRun::new();
+    real_time_factor(|| bench.run(|_| ()))
 }
