@@ -218,9 +218,8 @@ struct Linearised {
 }
 
 impl Linearised {
-    /// Linearise `held` (settled in steady rolling; axle states frozen) with the rig's
-    /// rim inertia `rim_inertia_kgm2`.
-    fn of(held: &Rig<RigidRing>, rim_inertia_kgm2: f64) -> Self {
+    /// Linearise `held` (settled in steady rolling; axle states frozen).
+    fn of(held: &Rig<RigidRing>) -> Self {
         let n = RingState::LEN;
         let y_all = held.packed_state().to_vec();
         // Modal states: the tyre's and the rim spin (axle height and travel excluded).
@@ -237,7 +236,7 @@ impl Linearised {
             jac,
             params: *held.tire().params(),
             contact_radius: held.output().contact.rl - held.output().belt_deflection[2],
-            rim_inertia: rim_inertia_kgm2 + held.tire().rim_share().i_polar,
+            rim_inertia: held.spin_inertia(),
         }
     }
 
@@ -270,21 +269,16 @@ pub fn rolling_modes(tire: RigidRing, fz_n: f64, speed_kmh: f64) -> Result<Vec<M
         ..RigConfig::at_speed(speed_kmh)
     };
     let mut rig = Rig::new(tire.clone(), loaded, plane)?;
-    for _ in 0..3000 {
-        rig.step(5e-4);
-    }
+    settle(&mut rig, 1.5);
     let height = rig.wheel_centre().z;
     let fixed = RigConfig {
         axle_height_m: Some(Schedule::Constant(height)),
         ..RigConfig::at_speed(speed_kmh)
     };
-    let rim_inertia = fixed.rim_inertia_kgm2;
     let mut held = Rig::new(tire, fixed, plane)?;
     held.set_packed_state(rig.packed_state());
-    for _ in 0..2000 {
-        held.step(5e-4);
-    }
-    let lin = Linearised::of(&held, rim_inertia);
+    settle(&mut held, 1.0);
+    let lin = Linearised::of(&held);
     modes_of(&lin.jac, |c| lin.motion(c))
 }
 
@@ -308,10 +302,9 @@ pub struct ModalFilter {
 struct ModalChannel {
     mode: Mode,
     channel: Channel,
-    /// Row k of U⁻¹.
-    left: Vec<c64>,
-    /// 2·u_ik: the mode pair's share of belt velocity i per unit q_k.
-    gain: c64,
+    /// Re(2·u_ik·w_kj) over j, w_k row k of U⁻¹: the mode pair's share of belt velocity
+    /// i per unit deviation of state j (the deviation is real).
+    weights: Vec<f64>,
 }
 
 /// Settling time on the flat road before the linearisation [s], at 0.5 ms steps: the
@@ -322,11 +315,16 @@ const SETTLE_S: f64 = 1.0;
 /// [`SETTLE_S`] on the flat road at 0.5 ms steps: the state [`ModalFilter`] linearises at.
 fn settled_at_start(tire: RigidRing, config: &RigConfig) -> Result<Rig<RigidRing>, TireError> {
     let mut rig = Rig::new(tire, config.frozen_at(0.0), EffectivePlane::level(0.0))?;
+    settle(&mut rig, SETTLE_S);
+    Ok(rig)
+}
+
+/// Run `rig` for `seconds` [s] at 0.5 ms steps (its inputs held).
+fn settle(rig: &mut Rig<RigidRing>, seconds: f64) {
     let h = 5e-4;
-    for _ in 0..(SETTLE_S / h).round() as usize {
+    for _ in 0..(seconds / h).round() as usize {
         rig.step(h);
     }
-    Ok(rig)
 }
 
 impl ModalFilter {
@@ -334,7 +332,7 @@ impl ModalFilter {
     /// value at t = 0, settled for 1 s on the flat road, axle held where it settled.
     pub fn at_start(tire: RigidRing, config: &RigConfig) -> Result<Self, TireError> {
         let rig = settled_at_start(tire, config)?;
-        let lin = Linearised::of(&rig, config.rim_inertia_kgm2);
+        let lin = Linearised::of(&rig);
         let evd = eigen(&lin.jac)?;
         let left = evd.U().partial_piv_lu().inverse();
         let n = lin.y0.len();
@@ -356,11 +354,11 @@ impl ModalFilter {
                 0 => format!("mode.{}", mode.name),
                 r => format!("mode.{}_{}", mode.name, r + 1),
             };
+            let gain = evd.U()[(i, k)] * c64::new(2.0, 0.0);
             channels.push(ModalChannel {
                 mode,
                 channel: Channel::new(name, unit),
-                left: (0..n).map(|j| left[(k, j)]).collect(),
-                gain: evd.U()[(i, k)] * c64::new(2.0, 0.0),
+                weights: (0..n).map(|j| (gain * left[(k, j)]).re).collect(),
             });
         }
         Ok(Self {
@@ -383,13 +381,12 @@ impl ModalFilter {
     /// with the tyre states and the rim spin), into `out` (one value per channel).
     pub fn sample(&self, y: &[f64], out: &mut [f64]) {
         for (c, o) in self.channels.iter().zip(out.iter_mut()) {
-            let q: c64 = c
-                .left
+            *o = c
+                .weights
                 .iter()
                 .zip(y.iter().zip(&self.y0))
-                .map(|(w, (y, y0))| w * c64::new(y - y0, 0.0))
+                .map(|(w, (y, y0))| w * (y - y0))
                 .sum();
-            *o = (c.gain * q).re;
         }
     }
 }
@@ -498,7 +495,7 @@ mod tests {
             // The state the filter linearised at.
             let mut rig = settled_at_start(tire.clone(), &config).unwrap();
             assert_eq!(&rig.packed_state()[..filter.y0.len()], &filter.y0[..]);
-            let lin = Linearised::of(&rig, config.rim_inertia_kgm2);
+            let lin = Linearised::of(&rig);
             let evd = eigen(&lin.jac).unwrap();
             let modes = oscillatory(&evd, |c| lin.motion(c));
             let (mode, k, _) = modes

@@ -83,15 +83,12 @@ impl Schedule {
         }
     }
 
-    /// The earliest row time strictly between `a` and `b` [s], where the value or its
-    /// rate may jump.
-    pub(crate) fn breakpoint_in(&self, a: f64, b: f64) -> Option<f64> {
+    /// The earliest row time strictly after `t` [s], where the value or its rate may
+    /// jump.
+    pub(crate) fn next_row(&self, t: f64) -> Option<f64> {
         match self {
             Schedule::Constant(_) => None,
-            Schedule::Table(rows) => {
-                let i = rows.partition_point(|r| r[0] <= a);
-                rows.get(i).map(|r| r[0]).filter(|&t| t < b)
-            }
+            Schedule::Table(rows) => rows.get(rows.partition_point(|r| r[0] <= t)).map(|r| r[0]),
         }
     }
 
@@ -252,6 +249,22 @@ impl RigConfig {
         }
     }
 
+    /// Every schedule of the table (those given), in the order of [`Self::frozen_at`].
+    pub(crate) fn schedules(&self) -> impl Iterator<Item = &Schedule> {
+        [
+            Some(&self.speed_kmh),
+            self.fz_n.as_ref(),
+            self.axle_height_m.as_ref(),
+            Some(&self.slip_angle_deg),
+            Some(&self.camber_deg),
+            Some(&self.brake_torque_nm),
+            Some(&self.drive_torque_nm),
+            self.wheel_speed_rpm.as_ref(),
+        ]
+        .into_iter()
+        .flatten()
+    }
+
     /// The same rig with every schedule held at its value at time `t` [s].
     pub fn frozen_at(&self, t: f64) -> Self {
         let hold = |s: &Schedule| Schedule::Constant(s.at(t));
@@ -378,9 +391,30 @@ mod tests {
         // The piece that holds after the step at 1 s, and the rows inside an interval.
         assert_eq!(s.piece(1.0).at(1.5), 5.0);
         assert_eq!(s.piece(0.5).at(1.0), 2.0);
-        assert_eq!(s.breakpoint_in(0.5, 1.5), Some(1.0));
-        assert_eq!(s.breakpoint_in(1.0, 1.5), None);
-        assert_eq!(s.breakpoint_in(0.5, 1.0), None);
+        assert_eq!(s.next_row(0.5), Some(1.0));
+        assert_eq!(s.next_row(1.0), Some(2.0));
+        assert_eq!(s.next_row(2.0), None);
+    }
+
+    #[test]
+    fn frozen_at_holds_every_schedule_at_its_value() {
+        let table = "[[0.0, 1.0], [1.0, 3.0]]";
+        let keys = [
+            "speed_kmh",
+            "fz_n",
+            "axle_height_m",
+            "slip_angle_deg",
+            "camber_deg",
+            "brake_torque_nm",
+            "drive_torque_nm",
+            "wheel_speed_rpm",
+        ];
+        let text: String = keys.iter().map(|k| format!("{k} = {table}\n")).collect();
+        let c: RigConfig = toml::from_str(&text).unwrap();
+        assert_eq!(c.schedules().count(), keys.len());
+        let frozen = c.frozen_at(0.5);
+        assert_eq!(frozen.schedules().count(), keys.len());
+        assert!(frozen.schedules().all(|s| *s == Schedule::Constant(2.0)));
     }
 
     #[test]

@@ -181,17 +181,24 @@ impl<T: Tire> Rig<T> {
 
     /// The schedule pieces that hold from `t` on.
     fn drive(&self, t: f64) -> Drive {
+        self.pieces_from(t).0
+    }
+
+    /// The schedule pieces that hold from `t` on and the time of the next schedule row
+    /// after `t` (∞ if none), where they end.
+    fn pieces_from(&self, t: f64) -> (Drive, f64) {
         let (from, until, pieces) = self.pieces.get();
         if from <= t && t < until {
-            return pieces;
+            return (pieces, until);
         }
         let pieces = Drive::from(&self.config, &self.support, t);
         let until = self
+            .config
             .schedules()
-            .filter_map(|s| s.breakpoint_in(t, f64::INFINITY))
+            .filter_map(|s| s.next_row(t))
             .fold(f64::INFINITY, f64::min);
         self.pieces.set((t, until, pieces));
-        pieces
+        (pieces, until)
     }
 
     fn input_at(&self, t: f64, omega: f64, z: f64, vz: f64, x: f64) -> TireInput {
@@ -360,37 +367,17 @@ impl<T: Tire> Rig<T> {
         let end = self.time + h;
         let snap = ROW_SNAP * h;
         loop {
-            let (a, b) = (self.time + snap, end - snap);
-            let row = self
-                .schedules()
-                .filter_map(|s| s.breakpoint_in(a, b))
-                .reduce(f64::min);
-            let to = row.unwrap_or(end);
-            if !self.interval(to) {
+            // the next schedule row after the start (rows within `snap` of it count as at
+            // it), from the pieces' cache
+            let until = self.pieces_from(self.time + snap).1;
+            let row = until < end - snap;
+            if !self.interval(if row { until } else { end }) {
                 return false;
             }
-            if row.is_none() {
+            if !row {
                 return true;
             }
         }
-    }
-
-    /// Every schedule the rig reads.
-    fn schedules(&self) -> impl Iterator<Item = &Schedule> {
-        let c = &self.config;
-        let support = match &self.support {
-            AxleSupport::Load(s) | AxleSupport::Height(s) => s,
-        };
-        [
-            &c.speed_kmh,
-            &c.slip_angle_deg,
-            &c.camber_deg,
-            &c.brake_torque_nm,
-            &c.drive_torque_nm,
-            support,
-        ]
-        .into_iter()
-        .chain(c.wheel_speed_rpm.as_ref())
     }
 
     /// Integrate from the current time to `to` with no schedule row inside: one RK4 step,
@@ -544,6 +531,11 @@ impl<T: Tire> Rig<T> {
     /// Rim spin rate Ω [rad/s].
     pub fn omega(&self) -> f64 {
         self.input().omega_rim
+    }
+
+    /// Spin inertia of the rim with the tyre's rim share [kg m²].
+    pub fn spin_inertia(&self) -> f64 {
+        self.spin_inertia
     }
 
     /// True while the brake holds the rim at rest.
