@@ -12,7 +12,7 @@ pub mod path;
 pub mod speed;
 
 pub use abs::{AbsConfig, AbsMode, SlipThresholdAbs};
-pub use path::{CircleFollower, LaneChange, LaneChangeFollower, Pursuit, SingleTrack};
+pub use path::{CircleFollower, LaneChange, LaneChangeFollower, SingleTrack};
 pub use speed::{SpeedCommand, SpeedController};
 
 /// What a driver or controller can measure on the vehicle (SI, ISO 8855).

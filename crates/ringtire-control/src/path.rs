@@ -17,9 +17,16 @@
 
 use crate::{Measurements, Sampler};
 
-/// The pure-pursuit law with its feed-forward and integral, sampled and held.
+/// Steering-wheel controller that keeps the CG on a circle (left turn for radius > 0):
+/// the pure-pursuit law with its feed-forward and integral, sampled and held.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Pursuit {
+pub struct CircleFollower {
+    /// Circle centre in the earth frame [m].
+    pub centre: [f64; 2],
+    /// Radius [m]; positive = counter-clockwise (left turn).
+    pub radius: f64,
+    /// Preview time [s].
+    pub preview_time: f64,
     /// Wheelbase used for the feed-forward [m].
     pub wheelbase: f64,
     /// Overall steering ratio used for the feed-forward [-].
@@ -31,54 +38,11 @@ pub struct Pursuit {
     held: f64,
 }
 
-impl Pursuit {
-    /// The law for a car of `wheelbase` [m] and overall `steering_ratio`, sampled every
-    /// `period` [s], with an integral gain of 40 rad/s per 1/m.
-    pub fn new(wheelbase: f64, steering_ratio: f64, period: f64) -> Self {
-        Self {
-            wheelbase,
-            steering_ratio,
-            integral_gain: 40.0,
-            sampler: Sampler::new(period),
-            integral: 0.0,
-            held: 0.0,
-        }
-    }
-
-    /// The steering-wheel angle [rad] toward the point `aim(speed)` = (target, preview
-    /// distance) at a sample instant, else the held angle.
-    fn steer(&mut self, m: &Measurements, aim: impl FnOnce(f64) -> ([f64; 2], f64)) -> f64 {
-        if !self.sampler.due(m.time) {
-            return self.held;
-        }
-        let speed = m.speed.max(1.0);
-        let (target, preview) = aim(speed);
-        let bearing = (target[1] - m.position[1]).atan2(target[0] - m.position[0]);
-        let eta = wrap(bearing - m.yaw);
-        let curvature = 2.0 * eta.sin() / preview;
-        let measured = m.yaw_rate / speed;
-        self.integral += self.integral_gain * (curvature - measured) * self.sampler.period();
-        self.held = self.steering_ratio * self.wheelbase * curvature + self.integral;
-        self.held
-    }
-}
-
-/// Steering-wheel controller that keeps the CG on a circle (left turn for radius > 0).
-#[derive(Debug, Clone, PartialEq)]
-pub struct CircleFollower {
-    /// Circle centre in the earth frame [m].
-    pub centre: [f64; 2],
-    /// Radius [m]; positive = counter-clockwise (left turn).
-    pub radius: f64,
-    /// Preview time [s].
-    pub preview_time: f64,
-    /// The steering law.
-    pub pursuit: Pursuit,
-}
-
 impl CircleFollower {
-    /// A follower for a circle through the vehicle's start point, tangent to its heading:
-    /// `start` = (x, y), `yaw` the heading [rad].
+    /// A follower for a circle through the vehicle's start point, tangent to its heading
+    /// (`start` = (x, y), `yaw` the heading [rad]), for a car of `wheelbase` [m] and
+    /// overall `steering_ratio`, sampled every `period` [s], with a preview time of 0.6 s
+    /// and an integral gain of 40 rad/s per 1/m.
     pub fn through(
         start: [f64; 2],
         yaw: f64,
@@ -92,22 +56,35 @@ impl CircleFollower {
             centre,
             radius,
             preview_time: 0.6,
-            pursuit: Pursuit::new(wheelbase, steering_ratio, period),
+            wheelbase,
+            steering_ratio,
+            integral_gain: 40.0,
+            sampler: Sampler::new(period),
+            integral: 0.0,
+            held: 0.0,
         }
     }
 
-    /// The steering-wheel angle [rad].
+    /// The steering-wheel angle [rad] toward the previewed point on the circle at a
+    /// sample instant, else the held angle.
     pub fn update(&mut self, m: &Measurements) -> f64 {
+        if !self.sampler.due(m.time) {
+            return self.held;
+        }
+        let speed = m.speed.max(1.0);
         let (centre, r, dir) = (self.centre, self.radius.abs(), self.radius.signum());
-        let preview_time = self.preview_time;
-        self.pursuit.steer(m, |speed| {
-            let preview = (speed * preview_time).clamp(2.0, 1.5 * r);
-            // Angle of the vehicle about the centre, then the previewed point on the circle.
-            let (dx, dy) = (m.position[0] - centre[0], m.position[1] - centre[1]);
-            let theta = dy.atan2(dx) + dir * preview / r;
-            let target = [centre[0] + r * theta.cos(), centre[1] + r * theta.sin()];
-            (target, preview)
-        })
+        let preview = (speed * self.preview_time).clamp(2.0, 1.5 * r);
+        // Angle of the vehicle about the centre, then the previewed point on the circle.
+        let (dx, dy) = (m.position[0] - centre[0], m.position[1] - centre[1]);
+        let theta = dy.atan2(dx) + dir * preview / r;
+        let target = [centre[0] + r * theta.cos(), centre[1] + r * theta.sin()];
+        let bearing = (target[1] - m.position[1]).atan2(target[0] - m.position[0]);
+        let eta = wrap(bearing - m.yaw);
+        let curvature = 2.0 * eta.sin() / preview;
+        let measured = m.yaw_rate / speed;
+        self.integral += self.integral_gain * (curvature - measured) * self.sampler.period();
+        self.held = self.steering_ratio * self.wheelbase * curvature + self.integral;
+        self.held
     }
 }
 
