@@ -385,7 +385,9 @@ fn bad_parameters_and_inputs_are_rejected_or_harmless() {
 /// cleat and on the cleat laid on the rough road, driving forwards by the distances
 /// between enveloper updates (`step_on` updates at each half step: 39 km/h over half a
 /// 1 ms and a 1.5 ms rig step, 5.4 and 4.1 mm; 80 km/h over half a 2 ms and a 1 ms
-/// vehicle step, 22 and 11 mm), backwards, standing and jumping.
+/// vehicle step, 22 and 11 mm), backwards, standing and jumping; with the .tir's
+/// 10 × 10 cams and with 7 × 5 (an odd row count leaves a padding lane in the search's
+/// row blocks).
 #[test]
 fn cam_heights_equal_the_brute_force_maximum() {
     use ringtire_road::iso8608::Iso8608;
@@ -406,9 +408,17 @@ fn cam_heights_equal_the_brute_force_maximum() {
     let contour: Vec<f64> = (0..=w)
         .map(|d| contour_height(d as f64 * h, p.a_e, p.b_e, p.c_e))
         .collect();
-    let (nw, nl) = (p.n_width, p.n_length);
+    let odd = EnvelopeParams {
+        n_width: 7,
+        n_length: 5,
+        ..p
+    };
     let y0 = 0.6; // between the tracks (±0.75 m): the rows see both
-    for (name, road) in roads {
+    for (name, road, p) in roads
+        .iter()
+        .flat_map(|&(name, road)| [p, odd].map(|q| (name, road, q)))
+    {
+        let (nw, nl) = (p.n_width, p.n_length);
         let mut env = Enveloper::new(p, B).unwrap();
         let fine = |f: i64, y: f64| {
             let i = f.div_euclid(4);
@@ -458,6 +468,9 @@ fn cam_heights_equal_the_brute_force_maximum() {
             assert!((e.beta_y.tan() - (zf - zr) / e.spacing).abs() < 1e-10);
             assert!((e.beta_x.tan() - moment / (nl as f64 * yy)).abs() < 1e-10);
         }
-        assert!(worst < 1e-12, "{name}: cam heights differ by {worst} m");
+        assert!(
+            worst < 1e-12,
+            "{name} {nw}x{nl}: cam heights differ by {worst} m"
+        );
     }
 }

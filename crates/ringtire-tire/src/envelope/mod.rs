@@ -28,7 +28,10 @@
 //! linearly interpolated to a fine grid (`FINE_PER_SAMPLE` points per sample) on which
 //! the cam heights ("nodes") are computed once each with an exact, pruned search. An
 //! update then only interpolates, at the cam positions, each node's row sum and
-//! y-moment (all that seed Eq. 1 needs). Nothing allocates.
+//! y-moment (all that seed Eq. 1 needs). Nothing allocates. The samples and fine points
+//! of one index are stored as blocks of [`LANES`] rows (one SIMD vector each, the last
+//! block padded with zeros), so the search and the interpolation treat a block of rows
+//! per operation.
 
 #![allow(non_snake_case)] // frame-subscript names (p_EC_E), as in tire.rs
 
@@ -48,7 +51,14 @@ use crate::EffectivePlane;
 use nalgebra::Unit;
 use ringtire_core::{Rot3, Vec3};
 use ringtire_road::Road;
+use wide::f64x2;
 use window::Window;
+
+/// Cam rows per SIMD block of the sample and fine windows.
+const LANES: usize = 2;
+
+/// A block of [`LANES`] rows' values at one index.
+type Block = f64x2;
 
 /// Fine interpolation points per road sample: the cam-height nodes are spaced
 /// `road_increment / FINE_PER_SAMPLE` apart.
@@ -126,10 +136,14 @@ pub struct Enveloper {
     rows_yy: f64,
     /// Least-squares curvature weights along the length.
     parabola_weights: Vec<f64>,
-    /// Road samples per row, then (column n_width) their common value if every row's
-    /// sample is the same, else NaN.
-    samples: Window,
-    fine: Window,
+    /// Road samples per row, in row blocks (padding lanes 0).
+    samples: Window<Block>,
+    /// Per sample index: the common value of its rows if every row's sample is the same,
+    /// else NaN.
+    sample_level: Window,
+    /// The samples linearly interpolated to the fine grid, in row blocks (padding 0).
+    fine: Window<Block>,
+    /// Per node: the cam height of every row, their sum and their y-moment.
     nodes: Window,
     /// Scratch for batch road sampling.
     xy: Vec<(f64, f64)>,
@@ -140,7 +154,11 @@ pub struct Enveloper {
     /// sample per row, the pruned search's bound.
     reach_range: Option<(i64, i64)>,
     level: Option<Level>,
-    row_max: Vec<f64>,
+    row_max: Vec<Block>,
+    /// Per row block, a lane mask of the padding lanes (rows ≥ n_width).
+    padding: Vec<Block>,
+    /// Scratch: the search's running maxima per row block.
+    best: Vec<Block>,
     /// Path state.
     travel: f64,
     ground: Option<(f64, f64)>,
@@ -172,7 +190,8 @@ impl Enveloper {
         let fine_span = node_span + 2 * reach_steps + 2;
         let sample_span = fine_span / FINE_PER_SAMPLE + 4;
         let nw = params.n_width;
-        let samples = Window::new(sample_span, nw + 1);
+        let blocks = nw.div_ceil(LANES);
+        let samples = Window::new(sample_span, blocks);
         let batch = samples.capacity() * nw;
         let mut env = Self {
             params,
@@ -184,14 +203,22 @@ impl Enveloper {
             rows_y: vec![0.0; nw],
             rows_yy: 0.0,
             parabola_weights: parabola_weights(params.n_length),
+            sample_level: Window::new(samples.capacity(), 1),
             samples,
-            fine: Window::new(fine_span, nw),
+            fine: Window::new(fine_span, blocks),
             nodes: Window::new(node_span, nw + 2),
             xy: vec![(0.0, 0.0); batch],
             z: vec![0.0; batch],
             reach_range: None,
             level: None,
-            row_max: vec![0.0; nw],
+            row_max: vec![Block::ZERO; blocks],
+            padding: (0..blocks)
+                .map(|k| {
+                    let rows = std::array::from_fn(|l| (k * LANES + l) as f64);
+                    Block::new(rows).simd_ge(Block::splat(nw as f64))
+                })
+                .collect(),
+            best: vec![Block::ZERO; blocks],
             travel: 0.0,
             ground: None,
             heading: (1.0, 0.0),
@@ -317,6 +344,7 @@ impl Enveloper {
                 // start (or restart) with the grid aligned to the world along the heading
                 self.travel = ground.0 * heading.0 + ground.1 * heading.1;
                 self.samples.clear();
+                self.sample_level.clear();
                 self.fine.clear();
                 self.nodes.clear();
                 self.reach_range = None;
@@ -338,17 +366,18 @@ impl Enveloper {
         let s_lo = f_lo.div_euclid(m);
         let s_hi = (f_hi - 1).div_euclid(m) + 2;
 
+        self.sample_level.cover(s_lo..s_hi);
         for range in self.samples.cover(s_lo..s_hi) {
             self.sample_road(road, range);
         }
         for range in self.fine.cover(f_lo..f_hi) {
             for f in range {
                 let i = f.div_euclid(m);
-                let t = f.rem_euclid(m) as f64 / m as f64;
+                let t = Block::splat(f.rem_euclid(m) as f64 / m as f64);
                 let (z0, z1) = (self.samples.slot(i), self.samples.slot(i + 1));
                 let fine = self.fine.slot_mut(f);
-                for (j, z) in fine.iter_mut().enumerate() {
-                    *z = z0[j] + t * (z1[j] - z0[j]);
+                for ((z, &a), &b) in fine.iter_mut().zip(z0).zip(z1) {
+                    *z = a + t * (b - a);
                 }
             }
         }
@@ -383,14 +412,20 @@ impl Enveloper {
             }
             road.heights(&self.xy[..count], &mut self.z[..count]);
             for (q, i) in (start..end).enumerate() {
-                let zq = &self.z[q * nw..(q + 1) * nw];
-                let slot = self.samples.slot_mut(i);
-                for (s, &z) in slot.iter_mut().zip(zq) {
+                let zq = &mut self.z[q * nw..(q + 1) * nw];
+                for z in zq.iter_mut() {
                     // a road that returns NaN is treated as level ground there
-                    *s = if z.is_finite() { z } else { 0.0 };
+                    if !z.is_finite() {
+                        *z = 0.0;
+                    }
                 }
-                let first = slot[0];
-                slot[nw] = if slot[1..nw].iter().all(|&z| z == first) {
+                for (block, rows) in self.samples.slot_mut(i).iter_mut().zip(zq.chunks(LANES)) {
+                    let mut lanes = [0.0; LANES];
+                    lanes[..rows.len()].copy_from_slice(rows);
+                    *block = Block::new(lanes);
+                }
+                let first = zq[0];
+                self.sample_level.slot_mut(i)[0] = if zq[1..].iter().all(|&z| z == first) {
                     first
                 } else {
                     f64::NAN
@@ -423,53 +458,38 @@ impl Enveloper {
             (node[nw], node[nw + 1]) = (level.sum, 0.0);
             return;
         }
-        // All rows at once, outward from the node, until the contour alone rules out every
-        // row's remaining points: with each row's samples ≤ its slack, no offset with
-        // contour ≥ slack − best can win. A row whose own scan could have stopped earlier
-        // sees more candidates of the definition, so every maximum is exact.
-        let mut best = [0.0; MAX_CAMS];
-        let best = &mut best[..nw];
-        best.copy_from_slice(self.fine.slot(n));
-        let slack = &self.row_max[..nw];
-        // the largest slack − best over the rows: the contour beyond which nothing can win
-        let mut open = (0..nw).fold(f64::NEG_INFINITY, |g, j| {
-            let r = slack[j] - best[j];
-            if r > g { r } else { g }
-        });
-        for (d, &zl) in (1..=w).zip(&self.contour[1..]) {
-            if zl >= open {
-                break;
-            }
-            let (ahead, behind) = (&self.fine.slot(n + d)[..nw], &self.fine.slot(n - d)[..nw]);
-            open = f64::NEG_INFINITY;
-            for j in 0..nw {
-                // samples are finite: plain comparisons instead of NaN-aware max
-                let (a, b) = (ahead[j], behind[j]);
-                let v = if b > a { b } else { a } - zl;
-                let z = if v > best[j] { v } else { best[j] };
-                best[j] = z;
-                let r = slack[j] - z;
-                open = if r > open { r } else { open };
-            }
+        // The rows in chunks of up to CHUNK blocks (all 10 rows of the .tir's grid in one),
+        // each scanned by `scan` with a block count known at compile time.
+        let best = &mut self.best[..];
+        for (c, (best, slack)) in best
+            .chunks_mut(CHUNK)
+            .zip(self.row_max.chunks(CHUNK))
+            .enumerate()
+        {
+            let scan = match best.len() {
+                1 => scan::<1>,
+                2 => scan::<2>,
+                3 => scan::<3>,
+                4 => scan::<4>,
+                _ => scan::<CHUNK>,
+            };
+            scan(&self.fine, &self.contour, n, c * CHUNK, slack, best);
         }
+        let rows = &wide::bytemuck::cast_slice::<Block, f64>(best)[..nw];
         let node = self.nodes.slot_mut(n);
-        let mut sum = 0.0;
-        for (z, &b) in node[..nw].iter_mut().zip(best.iter()) {
-            *z = b;
-            sum += b;
-        }
-        node[nw] = sum;
-        node[nw + 1] = row_moment(&self.rows_y, &node[..nw]);
+        node[..nw].copy_from_slice(rows);
+        node[nw] = rows.iter().fold(0.0, |s, &z| s + z);
+        node[nw + 1] = row_moment(&self.rows_y, rows);
     }
 
     /// Survey the road samples of the index range `range` (inclusive): one level, or the
     /// per-row maxima.
     fn survey(&mut self, range: (i64, i64)) {
-        let nw = self.params.n_width;
         let was_rough = self.level.is_none();
-        let z = self.samples.get(range.0, nw);
+        let z = self.sample_level.get(range.0, 0);
         // NaN (a slot whose rows differ) is equal to nothing
-        let level = (range.0 + 1..=range.1).all(|i| self.samples.get(i, nw) == z) && !z.is_nan();
+        let level =
+            (range.0 + 1..=range.1).all(|i| self.sample_level.get(i, 0) == z) && !z.is_nan();
         self.level = level.then(|| Level {
             height: z,
             // the sum as the search's loop forms it, so the result is the same
@@ -477,19 +497,16 @@ impl Enveloper {
         });
         if self.level.is_none() {
             let stepped = was_rough && self.reach_range == Some((range.0 - 1, range.1 - 1));
-            for j in 0..nw {
+            for (k, (r, &pad)) in self.row_max.iter_mut().zip(&self.padding).enumerate() {
                 // one sample left the range and one entered: unless the one that left was
-                // the maximum, the maximum is the larger of the old one and the new sample
-                let r = &mut self.row_max[j];
-                if stepped && self.samples.get(range.0 - 1, j) < *r {
-                    let z = self.samples.get(range.1, j);
-                    if z > *r {
-                        *r = z;
-                    }
+                // the maximum of a row, the maximum is the larger of the old one and the
+                // new sample (else the block is recomputed: the same maxima)
+                if stepped && (self.samples.get(range.0 - 1, k).simd_lt(*r) | pad).all() {
+                    *r = greater(self.samples.get(range.1, k), *r);
                 } else {
                     *r = (range.0..=range.1)
-                        .map(|i| self.samples.get(i, j))
-                        .fold(f64::NEG_INFINITY, |m, z| if z > m { z } else { m });
+                        .map(|i| self.samples.get(i, k))
+                        .fold(Block::splat(f64::NEG_INFINITY), |m, z| greater(z, m));
                 }
             }
         }
@@ -609,8 +626,77 @@ struct Level {
 /// middle row of an odd count is at y = 0): exactly zero when every z_j is equal.
 #[inline]
 fn row_moment(rows_y: &[f64], z: &[f64]) -> f64 {
-    let nw = z.len();
-    (0..nw / 2).fold(0.0, |m, j| m + rows_y[nw - 1 - j] * (z[nw - 1 - j] - z[j]))
+    let pairs = z.len() / 2;
+    z[..pairs]
+        .iter()
+        .zip(z.iter().rev())
+        .zip(rows_y.iter().rev())
+        .fold(0.0, |m, ((&lo, &hi), &y)| m + y * (hi - lo))
+}
+
+/// Row blocks the cam search treats at once (in registers): 5 blocks hold the 10 rows of
+/// the .tir's 10 × 10 grid.
+const CHUNK: usize = 5;
+
+/// The cam heights at node `n` of the `NB` row blocks from block `first` on (seed Eq. 2):
+/// the exact maximum of `h(x) − z_low(x − X)` over the fine points within the reach,
+/// into `best`, with `slack` the largest road sample of each row within the reach.
+///
+/// All rows of the chunk at once, outward from the node, until the contour alone rules
+/// out every row's remaining points: with each row's samples ≤ its slack, no offset with
+/// contour ≥ slack − best can win. A row whose own scan could have stopped earlier sees
+/// more candidates of the definition, so every maximum is exact. Padding lanes (samples
+/// 0, slack 0) have slack − best = 0: since the contour is ≥ 0 and every real row's
+/// slack − best is ≥ 0, they never change the stopping test.
+#[inline]
+fn scan<const NB: usize>(
+    fine: &Window<Block>,
+    contour: &[f64],
+    n: i64,
+    first: usize,
+    slack: &[Block],
+    best: &mut [Block],
+) {
+    let blocks = |i: i64| -> &[Block; NB] {
+        fine.slot(i)[first..first + NB]
+            .try_into()
+            .expect("a chunk of NB blocks")
+    };
+    let slack: &[Block; NB] = slack.try_into().expect("a chunk of NB blocks");
+    let mut z = *blocks(n);
+    // the largest slack − best over the rows: the contour beyond which nothing can win
+    let mut open = largest((0..NB).fold(Block::splat(f64::NEG_INFINITY), |g, k| {
+        greater(slack[k] - z[k], g)
+    }));
+    for (d, &zl) in (1..).zip(&contour[1..]) {
+        if zl >= open {
+            break;
+        }
+        let (ahead, behind) = (blocks(n + d), blocks(n - d));
+        let zl = Block::splat(zl);
+        let mut g = Block::splat(f64::NEG_INFINITY);
+        for k in 0..NB {
+            // samples are finite: plain comparisons instead of NaN-aware max
+            z[k] = greater(greater(behind[k], ahead[k]) - zl, z[k]);
+            g = greater(slack[k] - z[k], g);
+        }
+        open = largest(g);
+    }
+    best.copy_from_slice(&z);
+}
+
+/// Lanewise `if x > y { x } else { y }` (x86 MAXPD: the second operand when equal or
+/// unordered; the samples are finite).
+#[inline]
+fn greater(x: Block, y: Block) -> Block {
+    x.fast_max(y)
+}
+
+/// The largest lane of `x` (finite or −∞ lanes).
+#[inline]
+fn largest(x: Block) -> f64 {
+    let [a, b] = x.to_array();
+    if b > a { b } else { a }
 }
 
 /// atan(t), without the libm call on a level road (t = 0 exactly).

@@ -1,22 +1,23 @@
 //! A sliding window of integer-indexed slots in a ring buffer, `width` values per slot.
 //!
 //! The enveloper keeps its road samples, their fine interpolation and the cam-height
-//! nodes in three of these, indexed by position along the wheel's path. As the wheel
-//! advances only the slots entering the window are computed; nothing is allocated.
+//! nodes in windows like this, indexed by position along the wheel's path (the samples
+//! and fine points as blocks of rows, one SIMD vector each). As the wheel advances only
+//! the slots entering the window are computed; nothing is allocated.
 
 use std::ops::Range;
 
 /// Ring buffer over the index range `[lo, hi)`.
 #[derive(Debug, Clone)]
-pub(crate) struct Window {
+pub(crate) struct Window<T = f64> {
     lo: i64,
     hi: i64,
     mask: usize,
     width: usize,
-    data: Vec<f64>,
+    data: Vec<T>,
 }
 
-impl Window {
+impl<T: Copy + Default> Window<T> {
     /// A window holding at least `capacity` consecutive indices of `width` values each.
     pub(crate) fn new(capacity: usize, width: usize) -> Self {
         let cap = capacity.next_power_of_two();
@@ -25,7 +26,7 @@ impl Window {
             hi: 0,
             mask: cap - 1,
             width,
-            data: vec![0.0; cap * width],
+            data: vec![T::default(); cap * width],
         }
     }
 
@@ -48,7 +49,7 @@ impl Window {
 
     /// The values at `index` (which must lie in the window).
     #[inline]
-    pub(crate) fn slot(&self, index: i64) -> &[f64] {
+    pub(crate) fn slot(&self, index: i64) -> &[T] {
         debug_assert!((self.lo..self.hi).contains(&index));
         let o = self.offset(index);
         &self.data[o..o + self.width]
@@ -56,7 +57,7 @@ impl Window {
 
     /// The values at `index`, to fill it.
     #[inline]
-    pub(crate) fn slot_mut(&mut self, index: i64) -> &mut [f64] {
+    pub(crate) fn slot_mut(&mut self, index: i64) -> &mut [T] {
         let o = self.offset(index);
         let w = self.width;
         &mut self.data[o..o + w]
@@ -64,7 +65,7 @@ impl Window {
 
     /// Value `j` at `index`.
     #[inline]
-    pub(crate) fn get(&self, index: i64, j: usize) -> f64 {
+    pub(crate) fn get(&self, index: i64, j: usize) -> T {
         debug_assert!((self.lo..self.hi).contains(&index));
         self.data[self.offset(index) + j]
     }
@@ -100,7 +101,7 @@ mod tests {
 
     #[test]
     fn sliding_keeps_old_slots_and_reports_new_ones() {
-        let mut w = Window::new(8, 1);
+        let mut w = Window::<f64>::new(8, 1);
         assert_eq!(w.cover(-3..2), [-3..2, 0..0]);
         for i in -3..2 {
             w.slot_mut(i)[0] = i as f64;
