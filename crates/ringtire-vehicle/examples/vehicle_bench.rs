@@ -4,8 +4,14 @@
 //! counts is the cost of the runs); `mf-trace` prints every recorded channel after every
 //! step of one run (shortest round-trip decimals, to compare two builds bit for bit);
 //! `ring-count N` and `ring-trace` do the same for the `vehicle_ring_rtf` run.
+//! `mf-accuracy [ms …]` prints each channel's RMS error of `vehicle_mf_rtf` runs at those
+//! steps (default 5 and 10 ms) against a 0.3125 ms reference, relative to the reference's σ
+//! and RMS.
 use ringtire_vehicle::Vehicle;
-use ringtire_vehicle::bench::{MfRun, RingRun};
+use ringtire_vehicle::bench::{MfRun, RingRun, step_error};
+
+/// Step of the accuracy reference [s] (5 ms / 16).
+const REFERENCE_STEP_S: f64 = 0.3125e-3;
 
 /// Every recorded channel of `v`, one line, shortest round-trip decimals.
 fn print_channels<T: ringtire_tire::Tire>(v: &Vehicle<T>, out: &mut Vec<f64>) {
@@ -43,6 +49,39 @@ fn main() {
             let bench = RingRun::new();
             let mut out = Vec::new();
             bench.run(|v| print_channels(v, &mut out));
+            return;
+        }
+        Some("mf-accuracy") => {
+            // Steps [ms] to compare against a fine reference (default 5 and 10).
+            let steps: Vec<f64> = args.filter_map(|a| a.parse().ok()).collect();
+            let steps = if steps.is_empty() {
+                vec![5.0, 10.0]
+            } else {
+                steps
+            };
+            let bench = MfRun::new();
+            let reference = bench.trace(REFERENCE_STEP_S);
+            let errors: Vec<_> = steps
+                .iter()
+                .map(|ms| step_error(&bench.trace(ms * 1e-3), &reference))
+                .collect();
+            print!("| channel | σ | RMS |");
+            for ms in &steps {
+                print!(" {ms} ms: err/σ | err/RMS |");
+            }
+            println!();
+            for (k, e) in errors[0].iter().enumerate() {
+                print!("| {} | {:.4e} | {:.4e} |", e.name, e.sigma, e.rms);
+                for run in &errors {
+                    let e = run[k];
+                    print!(
+                        " {:.3} % | {:.3} % |",
+                        100.0 * e.rms_error / e.sigma,
+                        100.0 * e.rms_error / e.rms
+                    );
+                }
+                println!();
+            }
             return;
         }
         _ => {}

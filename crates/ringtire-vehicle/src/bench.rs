@@ -20,8 +20,10 @@ stop_when_stopped = false
 "#;
 
 /// Integration step of the benchmark [s] (as `scenarios/steady_state_circle.toml`; the
-/// validation tests pass unchanged at this step, `docs/validation/vehicle.md`).
-const STEP_S: f64 = 0.005;
+/// validation tests pass unchanged at this step, `docs/validation/vehicle.md`; every
+/// channel's error against a 0.3125 ms reference is below that of the session-4 scheme at
+/// 5 ms, `docs/performance.md`, "MF vehicle, session 5").
+const STEP_S: f64 = 0.01;
 
 /// The embedded default vehicle, its TNO 205/60R15 Magic Formula and the start at 80 km/h.
 fn default_setup() -> (VehicleParams, MagicFormula, InitialConditions) {
@@ -49,7 +51,7 @@ fn real_time_factor(mut run: impl FnMut() -> f64) -> f64 {
 
 /// The `vehicle_mf_rtf` run: the default vehicle on four steady-state MF tires (TNO
 /// 205/60R15), built at static equilibrium once, and the 10 s sine-steer maneuver at 80 km/h
-/// on a flat road with a 5 ms step.
+/// on a flat road with a 10 ms step.
 pub struct MfRun {
     start: Vehicle<MfSteady>,
     config: ManeuverConfig,
@@ -75,17 +77,133 @@ impl MfRun {
 
     /// One 10 s run from a copy of the built vehicle, calling `each` after every step;
     /// returns the simulated time [s].
-    pub fn run(&self, mut each: impl FnMut(&Vehicle<MfSteady>)) -> f64 {
+    pub fn run(&self, each: impl FnMut(&Vehicle<MfSteady>)) -> f64 {
+        self.run_with_step(STEP_S, each)
+    }
+
+    /// [`Self::run`] with the step `h` [s] (a divisor of the controllers' 10 ms period).
+    pub fn run_with_step(&self, h: f64, mut each: impl FnMut(&Vehicle<MfSteady>)) -> f64 {
         let mut v = self.start.clone();
         let mut driver =
             Maneuver::new(&self.config, &self.model, &v.measurements()).expect("maneuver builds");
-        for _ in 0..(10.0 / STEP_S) as usize {
+        for _ in 0..(RUN_S / h).round() as usize {
             let c = driver.controls(&v.measurements());
-            v.step(STEP_S, &c, &self.planes).expect("finite run");
+            v.step(h, &c, &self.planes).expect("finite run");
             each(&v);
         }
         v.time()
     }
+
+    /// The channels of [`ACCURACY_CHANNELS`] sampled every 10 ms (the controllers' period) of
+    /// a run at step `h` [s]: one row per sample time 0, 10 ms, …
+    pub fn trace(&self, h: f64) -> Trace {
+        let names = self.start.channels();
+        let columns: Vec<usize> = ACCURACY_CHANNELS
+            .iter()
+            .map(|c| {
+                names
+                    .iter()
+                    .position(|n| n.name == *c)
+                    .expect("accuracy channel is recorded")
+            })
+            .collect();
+        let every = (TRACE_PERIOD_S / h).round() as usize;
+        let mut out = vec![0.0; names.len()];
+        let mut rows = Vec::new();
+        let mut n = 0_usize;
+        self.run_with_step(h, |v| {
+            if n.is_multiple_of(every) {
+                v.sample(&mut out);
+                rows.push(columns.iter().map(|&k| out[k]).collect());
+            }
+            n += 1;
+        });
+        Trace { rows }
+    }
+}
+
+/// Length of one benchmark run [s].
+const RUN_S: f64 = 10.0;
+
+/// Sample period of [`MfRun::trace`] [s] (the controllers' period, so every step divides it).
+const TRACE_PERIOD_S: f64 = 0.01;
+
+/// The channels compared by [`step_error`]: the lateral response, the speed, and each
+/// wheel's forces, slips and spin.
+pub const ACCURACY_CHANNELS: [&str; 28] = [
+    "ay",
+    "yaw_rate",
+    "roll",
+    "vx",
+    "fx_fl",
+    "fx_fr",
+    "fx_rl",
+    "fx_rr",
+    "fy_fl",
+    "fy_fr",
+    "fy_rl",
+    "fy_rr",
+    "fz_fl",
+    "fz_fr",
+    "fz_rl",
+    "fz_rr",
+    "slip_ratio_fl",
+    "slip_ratio_fr",
+    "slip_ratio_rl",
+    "slip_ratio_rr",
+    "slip_angle_fl",
+    "slip_angle_fr",
+    "slip_angle_rl",
+    "slip_angle_rr",
+    "wheel_speed_fl",
+    "wheel_speed_fr",
+    "wheel_speed_rl",
+    "wheel_speed_rr",
+];
+
+/// [`ACCURACY_CHANNELS`] of one run, every 10 ms.
+#[derive(Debug, Clone)]
+pub struct Trace {
+    /// One row per sample time, one column per channel.
+    pub rows: Vec<Vec<f64>>,
+}
+
+/// The error of one channel of a run against a reference run.
+#[derive(Debug, Clone, Copy)]
+pub struct ChannelError {
+    /// Channel name (as [`Vehicle::channels`]).
+    pub name: &'static str,
+    /// RMS of the difference from the reference over the run [channel unit].
+    pub rms_error: f64,
+    /// Standard deviation of the reference channel about its mean [channel unit].
+    pub sigma: f64,
+    /// RMS of the reference channel [channel unit].
+    pub rms: f64,
+}
+
+/// Per-channel RMS error of `run` against `reference` (both from [`MfRun::trace`]).
+pub fn step_error(run: &Trace, reference: &Trace) -> Vec<ChannelError> {
+    let n = run.rows.len().min(reference.rows.len()) as f64;
+    ACCURACY_CHANNELS
+        .iter()
+        .enumerate()
+        .map(|(k, &name)| {
+            let pairs = || {
+                run.rows
+                    .iter()
+                    .zip(&reference.rows)
+                    .map(|(a, r)| (a[k], r[k]))
+            };
+            let mean = pairs().map(|(_, r)| r).sum::<f64>() / n;
+            let sq = |f: &dyn Fn((f64, f64)) -> f64| (pairs().map(f).sum::<f64>() / n).sqrt();
+            ChannelError {
+                name,
+                rms_error: sq(&|(a, r)| (a - r).powi(2)),
+                sigma: sq(&|(_, r)| (r - mean).powi(2)),
+                rms: sq(&|(_, r)| r * r),
+            }
+        })
+        .collect()
 }
 
 impl Default for MfRun {
@@ -150,11 +268,22 @@ impl RingRun {
 
     /// One 1 s run from copies of the built vehicle and contacts, calling `each` after
     /// every step; returns the simulated time [s].
-    pub fn run(&self, mut each: impl FnMut(&Vehicle<ringtire_tire::RigidRing>)) -> f64 {
+    pub fn run(&self, each: impl FnMut(&Vehicle<ringtire_tire::RigidRing>)) -> f64 {
+        self.run_with_step(RING_STEP_S, 1.0, each)
+    }
+
+    /// A `duration` [s] run at step `h` [s] from copies of the built vehicle and contacts,
+    /// calling `each` after every step; returns the simulated time [s].
+    pub fn run_with_step(
+        &self,
+        h: f64,
+        duration: f64,
+        mut each: impl FnMut(&Vehicle<ringtire_tire::RigidRing>),
+    ) -> f64 {
         let mut v = self.start.clone();
         let mut contacts = self.contacts.clone();
-        for _ in 0..(1.0 / RING_STEP_S) as usize {
-            if v.step_on(RING_STEP_S, &self.controls, &self.road, &mut contacts)
+        for _ in 0..(duration / h).round() as usize {
+            if v.step_on(h, &self.controls, &self.road, &mut contacts)
                 .is_err()
             {
                 break;

@@ -14,9 +14,13 @@
 //! inertia other than spin, the wheels' gyroscopic moments and the curvature term
 //! (∂²r/∂s²)ṡ² of the kinematic path are neglected; all are small for road vehicles).
 //!
-//! Integration (see `docs/vehicle.md`): one force evaluation per step, symplectic
-//! (semi-implicit) Euler for the mechanical states, linearly implicit wheel spin with
-//! the Moreau brake rule, exact exponential updates of the first-order lags. A tire with
+//! Integration (see `docs/vehicle.md`): one force evaluation per step; with a stateless
+//! tire a leapfrog for the body (velocities at half steps, the forces evaluated at
+//! velocities predicted to the positions' time) and symplectic Euler for the wheel
+//! travels, linearly implicit wheel spin with the forcing's change over the step
+//! extrapolated and the Moreau brake rule, exact exponential updates of the first-order
+//! lags (the compliances' input varying linearly), and equal sub-steps where the tires'
+//! low-speed slip rate needs them. A tire with
 //! a state (rigid ring) is advanced with its rim spin and its wheel's travel by RK4 over
 //! the step, as on the fixed-axle rig, and the chassis moves under its mean wrench over
 //! the step.
@@ -44,10 +48,17 @@ use std::cell::Cell;
 pub const GRAVITY: f64 = 9.81;
 
 /// Steps between refreshes of a wheel's spin stiffness while it rolls freely. On the
-/// `vehicle_mf_rtf` sine steer at 5 ms, 32 instead of every step changes Fx and the slip
-/// ratio by 0.4 % RMS and the lateral response by < 0.02 %, against 3.6 % and 0.2 % for
-/// halving the step (`docs/performance.md`, full vehicle).
+/// `vehicle_mf_rtf` sine steer at 10 ms, 32 instead of every step changes each channel's
+/// RMS error against a 0.3125 ms reference by ≤ 0.04 % of its σ (`docs/performance.md`,
+/// "MF vehicle, session 5").
 const SPIN_STIFFNESS_REFRESH: u32 = 32;
+
+/// Largest h·λ of one (sub-)step for the tires' explicit low-speed slip rate λ
+/// ([`Vehicle::step`]).
+const SLIP_RATE_STEP: f64 = 0.2;
+
+/// Most sub-steps of one step.
+const MAX_SUBSTEPS: f64 = 64.0;
 
 /// Wheel names in the fixed order FL, FR, RL, RR.
 pub const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
@@ -135,6 +146,8 @@ struct Evaluation {
     drive: [f64; 4],
     brake: [f64; 4],
     spin_accel: [f64; 4],
+    /// The tires' spin torques on the rims [N m].
+    spin_torque: [f64; 4],
     body_accel: Vec3,
     body_ang_accel: Vec3,
     travel_accel: [f64; 4],
@@ -172,7 +185,20 @@ pub struct Vehicle<T: Tire> {
     yaw_of: Option<UnitQuaternion<f64>>,
     /// Step [s] of the first-order lag gains and the gains (brake, front and rear
     /// compliance).
-    lag_gains: (f64, f64, [f64; 2]),
+    lag_gains: (f64, f64, [f64; 2], [f64; 2]),
+    /// Half the last step [s] with a stateless tire: the state's velocities are then those
+    /// half a step before its positions' time (leapfrog), and the velocities at the
+    /// positions' time are predicted with the last evaluation's accelerations.
+    half_kick: f64,
+    /// The body's acceleration and angular acceleration in B [m/s², rad/s²] of the last
+    /// (sub-)step's evaluation, for the velocities' prediction.
+    kick_accel: (Vec3, Vec3),
+    /// The tires' spin torques [N m] and the spins [rad/s] of the last step's evaluation
+    /// and that step [s] (for the forcing's change over a step of the implicit spin).
+    spin_history: Option<([f64; 4], [f64; 4], f64)>,
+    /// The compliances' input forces (Fx, Fy, Mz) [N, N, N m] of the last step's evaluation
+    /// and that step [s] (for the lag's linearly varying input).
+    compliance_input: Option<([Vec3; 4], f64)>,
     lifted: [bool; 4],
     warnings: Vec<String>,
     scratch: Vec<f64>,
@@ -468,7 +494,11 @@ impl<T: Tire> Vehicle<T> {
             yaw_turns: 0.0,
             last_yaw: init.yaw,
             yaw_of: None,
-            lag_gains: (f64::NAN, 0.0, [0.0; 2]),
+            lag_gains: (f64::NAN, 0.0, [0.0; 2], [0.0; 2]),
+            half_kick: 0.0,
+            kick_accel: (Vec3::zeros(), Vec3::zeros()),
+            spin_history: None,
+            compliance_input: None,
             lifted: [false; 4],
             warnings: Vec::new(),
             scratch: vec![0.0; n_tire + 3],
@@ -729,7 +759,7 @@ impl<T: Tire> Vehicle<T> {
                 p.brakes.rear_gain
             };
             let capacity = gain * st.brake_pressure[i];
-            let (t_b, i_eff) = if stateful {
+            let (t_b, i_eff, drift) = if stateful {
                 // The spin is integrated with the tire state in `step` (RK4); the brake is
                 // the rig's friction rule with the lock decided after each step.
                 self.held[i] = HeldWheel {
@@ -739,7 +769,7 @@ impl<T: Tire> Vehicle<T> {
                     travel: HeldTravel::default(),
                 };
                 let t_b = ring_brake_torque(self.locked[i], capacity, t_tire + t_d, st.spin[i]);
-                (t_b, c.spin_inertia)
+                (t_b, c.spin_inertia, 0.0)
             } else {
                 // Spin stiffness ∂T/∂ω by a one-sided difference (for the implicit spin
                 // update), refreshed every step while the tire is braked or slips
@@ -764,12 +794,25 @@ impl<T: Tire> Vehicle<T> {
                     self.spin_stiffness_age[i] += 1;
                 }
                 let i_eff = c.spin_inertia - h * self.spin_stiffness[i];
+                // The tire torque's change over the step from everything but the spin,
+                // extrapolated from the last step's (the spin's own change is implicit):
+                // the update is implicit Euler with the forcing at the end of the step,
+                // which removes the lag of h that a held forcing gives the spin.
+                let drift = match self.spin_history {
+                    Some((torque, spin, h_last)) => {
+                        (t_tire - torque[i] - self.spin_stiffness[i] * (st.spin[i] - spin[i]))
+                            * (h / h_last)
+                    }
+                    _ => 0.0,
+                };
                 (
-                    brake_torque(capacity, t_tire + t_d, st.spin[i], i_eff, h),
+                    brake_torque(capacity, t_tire + t_d + drift, st.spin[i], i_eff, h),
                     i_eff,
+                    drift,
                 )
             };
-            ev.spin_accel[i] = (t_tire + t_d + t_b) / i_eff;
+            ev.spin_accel[i] = (t_tire + t_d + t_b + drift) / i_eff;
+            ev.spin_torque[i] = t_tire;
             ev.drive[i] = t_d;
             ev.brake[i] = t_b;
             ev.tire[i] = out;
@@ -863,7 +906,11 @@ impl<T: Tire> Vehicle<T> {
     /// After the step, [`Self::sample`] reports the evaluation made at the start of the
     /// step, at [`Self::sample_time`] (outputs y_n = g(x_n, u_n)); with a tire that has a
     /// state (rigid ring) its accelerations are those applied over the step, from the
-    /// wheels' mean wrench (`docs/vehicle.md`, integration).
+    /// wheels' mean wrench (`docs/vehicle.md`, integration). With a stateless tire the
+    /// sample's body velocities are those predicted to the start of the step (the state
+    /// holds the leapfrog's half-step velocities; [`Self::measurements`] reports the
+    /// predicted ones too), and a step whose h times the tires' slip rate exceeds
+    /// `SLIP_RATE_STEP` (0.2) is split into equal sub-steps (the sample is the first one's).
     pub fn step(
         &mut self,
         h: f64,
@@ -871,7 +918,51 @@ impl<T: Tire> Vehicle<T> {
         planes: &[EffectivePlane; 4],
     ) -> Result<(), VehicleError> {
         self.carried_planes = None;
-        self.step_along(h, controls, &planes.map(PlanePath::held))
+        let paths = planes.map(PlanePath::held);
+        self.set_controls(h, controls)?;
+        let k = self.substeps(h);
+        if k == 1 {
+            return self.advance(h, &paths);
+        }
+        // Equal sub-steps, the controls held; the sample stays the first one's (the
+        // start of the step).
+        let t_end = self.time + h;
+        let h_sub = h / k as f64;
+        self.advance(h_sub, &paths)?;
+        let first = (self.sample, self.sample_state, self.sample_time);
+        for _ in 1..k {
+            self.advance(h_sub, &paths)?;
+        }
+        (self.sample, self.sample_state, self.sample_time) = first;
+        self.time = t_end;
+        Ok(())
+    }
+
+    /// Sub-steps for a step of `h` [s] with a stateless tire: the tires' slip forces act on
+    /// the body through the slip stiffness over the regularised speed max(|V|, VXLOW),
+    /// explicitly, at a rate λ ≈ Σ (∂Fx/∂Vsx) / m with ∂Fx/∂Vsx = −(∂T/∂ω)/Re² from the
+    /// spin stiffness; the step is split so that each part has h·λ ≤
+    /// [`SLIP_RATE_STEP`] (one part at road speeds, several near standstill).
+    fn substeps(&self, h: f64) -> usize {
+        if <T::State as OdeState>::LEN > 0 {
+            return 1;
+        }
+        let damping: f64 = (0..4)
+            .map(|i| {
+                let re = self.sample.tire[i].contact.re;
+                if re > 0.0 {
+                    -self.spin_stiffness[i] / (re * re)
+                } else {
+                    0.0
+                }
+            })
+            .sum();
+        let parts = (h * damping / self.total_mass() / SLIP_RATE_STEP).ceil();
+        if parts > 1.0 {
+            parts.min(MAX_SUBSTEPS) as usize
+        } else {
+            1
+        }
     }
 
     /// Advance by `h` [s] with `controls` held over `road`, each wheel seeing it through
@@ -928,7 +1019,12 @@ impl<T: Tire> Vehicle<T> {
         controls: &Controls,
         paths: &[PlanePath; 4],
     ) -> Result<(), VehicleError> {
-        let planes = &paths.map(|p| *p.start());
+        self.set_controls(h, controls)?;
+        self.advance(h, paths)
+    }
+
+    /// Take `controls` for a step of `h` [s] (the steering rate over the step).
+    fn set_controls(&mut self, h: f64, controls: &Controls) -> Result<(), VehicleError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(VehicleError::BadParameter {
                 key: "step_s".into(),
@@ -949,11 +1045,35 @@ impl<T: Tire> Vehicle<T> {
         } else {
             0.0
         };
+        Ok(())
+    }
+
+    /// Advance by `h` [s] under the controls taken, each wheel's plane from `paths`.
+    fn advance(&mut self, h: f64, paths: &[PlanePath; 4]) -> Result<(), VehicleError> {
+        let planes = &paths.map(|p| *p.start());
+        let controls = self.controls;
         let n = <T::State as OdeState>::LEN;
+        let held = (self.state.v_B, self.state.w_B);
+        if n == 0 {
+            (self.state.v_B, self.state.w_B) = self.predicted_velocities();
+        }
         let mut ev = self.evaluate(planes, h, if n > 0 { Hub::Deferred } else { Hub::Evaluate });
         self.sample = ev;
         self.sample_state = self.state;
         self.sample_time = self.time;
+        // Leapfrog kick of the body: its velocities move from half a step before t to
+        // half a step after it with the accelerations at t (a full step with a tire that
+        // has a state, whose wheel RK4 starts from the body's velocity at t).
+        let kick = if n == 0 {
+            self.spin_history = Some((ev.spin_torque, self.state.spin, h));
+            self.kick_accel = (ev.body_accel, ev.body_ang_accel);
+            (self.state.v_B, self.state.w_B) = held;
+            let kick = self.half_kick + 0.5 * h;
+            self.half_kick = 0.5 * h;
+            kick
+        } else {
+            h
+        };
         let mut hub = None;
         if n > 0 {
             // Tire states with the rim spins and wheel travels: RK4 over the step, one
@@ -966,9 +1086,9 @@ impl<T: Tire> Vehicle<T> {
             hub = Some(wrench);
         }
         let st = &mut self.state;
-        // Symplectic Euler: velocities first, positions with the new velocities.
-        st.v_B += h * ev.body_accel;
-        st.w_B += h * ev.body_ang_accel;
+        // Velocities first (the kick), positions with the new velocities.
+        st.v_B += kick * ev.body_accel;
+        st.w_B += kick * ev.body_ang_accel;
         for i in 0..4 {
             st.travel_rate[i] += h * ev.travel_accel[i];
             st.travel[i] += h * st.travel_rate[i];
@@ -992,16 +1112,30 @@ impl<T: Tire> Vehicle<T> {
         );
         let p = &self.params;
         if self.lag_gains.0 != h {
+            let compliance = [p.front.compliance.lag, p.rear.compliance.lag];
+            let gains = compliance.map(|tau| lag_gain(tau, h));
             self.lag_gains = (
                 h,
                 lag_gain(p.brakes.lag, h),
-                [
-                    lag_gain(p.front.compliance.lag, h),
-                    lag_gain(p.rear.compliance.lag, h),
-                ],
+                gains,
+                // x(h) − x(0) per unit input rate of a lag whose input varies linearly:
+                // h − τ(1 − e^(−h/τ)).
+                [0, 1].map(|k| h - compliance[k] * gains[k]),
             );
         }
-        let (_, brake_gain, compliance_gain) = self.lag_gains;
+        let (_, brake_gain, compliance_gain, compliance_ramp) = self.lag_gains;
+        let compliance_input = ev
+            .tire
+            .map(|t| Vec3::new(t.contact.fx, t.contact.fy, t.contact.mz));
+        let input_rate = match self.compliance_input {
+            Some((last, h_last)) if n == 0 => {
+                std::array::from_fn(|i| (compliance_input[i] - last[i]) / h_last)
+            }
+            _ => [Vec3::zeros(); 4],
+        };
+        if n == 0 {
+            self.compliance_input = Some((compliance_input, h));
+        }
         for i in 0..4 {
             let target = if controls.brake_pressure[i].is_finite() {
                 controls.brake_pressure[i].clamp(0.0, p.brakes.max_pressure)
@@ -1009,16 +1143,16 @@ impl<T: Tire> Vehicle<T> {
                 0.0
             };
             st.brake_pressure[i] += brake_gain * (target - st.brake_pressure[i]);
-            let c = ev.tire[i].contact;
-            st.compliance_force[i] +=
-                compliance_gain[i / 2] * (Vec3::new(c.fx, c.fy, c.mz) - st.compliance_force[i]);
+            st.compliance_force[i] += compliance_gain[i / 2]
+                * (compliance_input[i] - st.compliance_force[i])
+                + compliance_ramp[i / 2] * input_rate[i];
         }
         self.time += h;
         // Forward speed in the heading frame (as `measurements().speed`): the body x axis
         // projected on the ground gives the heading.
         let st = &self.state;
         let x_E = st.q_EB * Vec3::x();
-        let v_E = st.q_EB * st.v_B;
+        let v_E = st.q_EB * self.predicted_velocities().0;
         let speed = (x_E.x * v_E.x + x_E.y * v_E.y) / x_E.xy().norm();
         let braking = controls.brake_pressure.iter().any(|&b| b > 1e4);
         self.gearbox.update(
@@ -1121,6 +1255,14 @@ impl<T: Tire> Vehicle<T> {
         }
     }
 
+    /// The body's velocity and angular velocity in B [m/s, rad/s] at the time of the
+    /// state's positions: the leapfrog's half-step velocities moved on by half a step with
+    /// the last evaluation's accelerations (the state's own with a tire that has a state).
+    fn predicted_velocities(&self) -> (Vec3, Vec3) {
+        let (k, (a, alpha)) = (self.half_kick, self.kick_accel);
+        (self.state.v_B + k * a, self.state.w_B + k * alpha)
+    }
+
     fn check_finite(&self) -> Result<(), VehicleError> {
         let st = &self.state;
         let ok = st
@@ -1206,7 +1348,8 @@ impl<T: Tire> Vehicle<T> {
         self.sample_time
     }
 
-    /// The chassis state.
+    /// The chassis state (with a stateless tire its body velocities are the leapfrog's,
+    /// half a step before the positions' time; [`Self::measurements`] has them at it).
     pub fn state(&self) -> &ChassisState {
         &self.state
     }
@@ -1258,7 +1401,12 @@ impl<T: Tire> Vehicle<T> {
 
     /// Measurements for drivers and controllers (current state).
     pub fn measurements(&self) -> Measurements {
-        let st = &self.state;
+        let (v_B, w_B) = self.predicted_velocities();
+        let st = &ChassisState {
+            v_B,
+            w_B,
+            ..self.state
+        };
         let yaw_wrapped = match self.yaw_of {
             Some(q) if q.coords == st.q_EB.coords => self.last_yaw,
             _ => st.q_EB.euler_angles().2,

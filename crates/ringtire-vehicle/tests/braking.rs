@@ -32,16 +32,16 @@ impl Stop {
     }
 }
 
-/// Brake from `speed` with a 150 bar step (wheels lock) and return the distance from the
-/// instant all four wheels are locked to rest.
-fn brake_to_rest<T: Tire>(mut v: Vehicle<T>) -> Stop {
+/// Brake from `speed` with a 150 bar step (wheels lock) at steps of `h` [s] and return the
+/// distance from the instant all four wheels are locked to rest.
+fn brake_to_rest<T: Tire>(mut v: Vehicle<T>, h: f64) -> Stop {
     let c = Controls::default().with_brake(15e6);
     let mut lock: Option<(f64, f64)> = None;
     let mut max_decel: f64 = 0.0;
     let mut max_used: f64 = 0.0;
     let m = v.total_mass();
-    for _ in 0..10_000 {
-        v.step(0.002, &c, &flat()).unwrap();
+    for _ in 0..(20.0 / h) as usize {
+        v.step(h, &c, &flat()).unwrap();
         let fx: f64 = v.tire_outputs().iter().map(|o| o.f_hub_E.x).sum();
         let fz: f64 = v.tire_outputs().iter().map(|o| o.contact.fz).sum();
         max_decel = max_decel.max(-fx / m);
@@ -82,11 +82,24 @@ fn locked_mu<T: Tire>(v: &Vehicle<T>) -> f64 {
     -fx / fz
 }
 
+/// The step of `vehicle_mf_rtf` and `scenarios/steady_state_circle.toml` [s].
+const BENCH_STEP_S: f64 = 0.01;
+
 #[test]
 fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_simple_tire() {
+    simple_tire_stop(0.002);
+}
+
+#[test]
+fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_at_the_bench_step() {
+    simple_tire_stop(BENCH_STEP_S);
+    mf_tire_stop(BENCH_STEP_S);
+}
+
+fn simple_tire_stop(h: f64) {
     let tire = SimpleTire::default();
     let mu = tire.mu;
-    let s = brake_to_rest(vehicle_at(tire, 100.0 / 3.6));
+    let s = brake_to_rest(vehicle_at(tire, 100.0 / 3.6), h);
     s.check_distance("simple tire", mu);
     // The tire's friction is exactly mu: the braking force never exceeds mu times the
     // instantaneous load (the load itself overshoots the weight while the body dives).
@@ -121,10 +134,14 @@ fn peak_mu<T: Tire>(v: &Vehicle<T>) -> f64 {
 
 #[test]
 fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_mf_tire() {
+    mf_tire_stop(0.002);
+}
+
+fn mf_tire_stop(h: f64) {
     let v = vehicle_at(mf_tire(), 100.0 / 3.6);
     let mu = locked_mu(&v);
     let peak = peak_mu(&v);
-    let s = brake_to_rest(v);
+    let s = brake_to_rest(v, h);
     println!("MF tire: mu_lock {mu:.4}, peak {peak:.3}");
     s.check_distance("MF tire", mu);
     assert!(
@@ -136,12 +153,23 @@ fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_mf_tire() {
 
 #[test]
 fn a_braked_wheel_stops_and_stays_at_rest_without_chatter() {
-    let mut v = vehicle_at(SimpleTire::default(), 30.0 / 3.6);
+    stops_and_stays(vehicle_at(SimpleTire::default(), 30.0 / 3.6), 0.002);
+}
+
+#[test]
+fn a_braked_wheel_stops_and_stays_at_rest_at_the_bench_step() {
+    stops_and_stays(vehicle_at(SimpleTire::default(), 30.0 / 3.6), BENCH_STEP_S);
+}
+
+/// Brake `v` at 150 bar with steps of `h` [s] for 10 s: from the stop on the spins stay
+/// exactly zero, and from 2 s after it the car neither creeps nor moves.
+fn stops_and_stays<T: Tire>(mut v: Vehicle<T>, h: f64) {
     let c = Controls::default().with_brake(15e6);
     let mut stopped_at = None;
     let mut rest_x = None;
-    for k in 0..5000 {
-        v.step(0.002, &c, &flat()).unwrap();
+    let settle = (2.0 / h).round() as usize;
+    for k in 0..(10.0 / h).round() as usize {
+        v.step(h, &c, &flat()).unwrap();
         let m = v.measurements();
         if stopped_at.is_none() && m.speed.abs() < 1e-3 {
             stopped_at = Some(k);
@@ -154,7 +182,7 @@ fn a_braked_wheel_stops_and_stays_at_rest_without_chatter() {
                 "spin {:?}",
                 m.wheel_spin
             );
-            if k == k0 + 1000 {
+            if k == k0 + settle {
                 rest_x = Some(m.position[0]);
             }
         }
@@ -163,7 +191,7 @@ fn a_braked_wheel_stops_and_stays_at_rest_without_chatter() {
     let x0 = rest_x.expect("stopped early enough");
     assert!(
         (m.position[0] - x0).abs() < 1e-3,
-        "creep {} m in 6 s",
+        "creep {} m in the last seconds",
         m.position[0] - x0
     );
     assert!(m.speed.abs() < 1e-4, "residual speed {}", m.speed);

@@ -15,8 +15,9 @@ pub struct CircleRun {
     pub radius_error: f64,
 }
 
-/// Drive the 40 m circle with slowly increasing speed (0.1 m/s²) from 20 km/h.
-pub fn run_circle<T: Tire>(mut v: Vehicle<T>, duration: f64) -> CircleRun {
+/// Drive the 40 m circle with slowly increasing speed (0.1 m/s²) from 20 km/h at steps of
+/// `h` [s] (a divisor of the controllers' 10 ms), sampled every 0.1 s.
+pub fn run_circle<T: Tire>(mut v: Vehicle<T>, duration: f64, h: f64) -> CircleRun {
     let cfg = ManeuverConfig::from_toml_str(
         r#"
         steering = { kind = "circle", radius_m = 40.0, preview_s = 0.6 }
@@ -38,15 +39,15 @@ pub fn run_circle<T: Tire>(mut v: Vehicle<T>, duration: f64) -> CircleRun {
         roll: vec![],
         radius_error: 0.0,
     };
-    let h = 0.002;
-    let steps = (duration / h) as usize;
+    let steps = (duration / h).round() as usize;
+    let every = (0.1 / h).round() as usize;
     let centre = [0.0, 40.0];
     let mut reached = false;
     for k in 0..steps {
         let m = v.measurements();
         let c = driver.controls(&m);
         v.step(h, &c, &flat()).unwrap();
-        if k % 50 == 0 && v.time() > 5.0 {
+        if k.is_multiple_of(every) && v.time() > 5.0 {
             v.sample(&mut s);
             let m = v.measurements();
             run.ay.push(m.lateral_acceleration);
@@ -77,11 +78,11 @@ pub fn quadratic_slope_at_zero(x: &[f64], y: &[f64], lo: f64, hi: f64) -> f64 {
 }
 
 /// Run the circle with `v` and check its understeer and roll gradients against linear
-/// theory within 10 % (issue 5), the path term L/R and the radius held; returns the peak
-/// lateral acceleration [g].
-fn check_circle<T: Tire>(name: &str, v: Vehicle<T>) -> f64 {
+/// theory within 10 % (issue 5), the path term L/R and the radius held, at steps of `h`
+/// [s]; returns the peak lateral acceleration [g].
+fn check_circle<T: Tire>(name: &str, v: Vehicle<T>, h: f64) -> f64 {
     let lin = steady_state_gradients(&v, &flat());
-    let run = run_circle(v, 140.0);
+    let run = run_circle(v, 140.0, h);
     // Remove the path term L/R: δ − L/R is what the gradient acts on.
     let k_sim = quadratic_slope_at_zero(&run.ay, &run.steer, 0.02 * GRAVITY, 0.3 * GRAVITY);
     let roll_sim = quadratic_slope_at_zero(&run.ay, &run.roll, 0.02 * GRAVITY, 0.3 * GRAVITY);
@@ -117,7 +118,7 @@ fn check_circle<T: Tire>(name: &str, v: Vehicle<T>) -> f64 {
 fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() {
     let tire = SimpleTire::default();
     let mu = tire.mu;
-    let ay_max = check_circle("simple", vehicle_at(tire, 20.0 / 3.6));
+    let ay_max = check_circle("simple", vehicle_at(tire, 20.0 / 3.6), 0.002);
     println!("max ay {ay_max:.3} g, mu {mu}");
     assert!(
         ay_max > 0.85 * mu && ay_max < 1.01 * mu,
@@ -155,9 +156,19 @@ fn lateral_mu<T: Tire>(v: &Vehicle<T>) -> f64 {
 
 #[test]
 fn mf_vehicle_understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() {
+    mf_circle(0.002);
+}
+
+/// At the step of `vehicle_mf_rtf` and `scenarios/steady_state_circle.toml`.
+#[test]
+fn mf_vehicle_circle_at_the_bench_step() {
+    mf_circle(0.01);
+}
+
+fn mf_circle(h: f64) {
     let v = vehicle_at(mf_tire(), 20.0 / 3.6);
     let mu = lateral_mu(&v);
-    let ay_max = check_circle("MF", v);
+    let ay_max = check_circle("MF", v, h);
     println!("MF: mu_y {mu:.3}");
     assert!(
         ay_max > 0.85 * mu && ay_max < 1.01 * mu,
