@@ -1,13 +1,14 @@
 //! The vehicle on four rigid-ring tires at its 2 ms step (`docs/vehicle.md`, integration):
 //! halving the step changes the response by < 1 % RMS, a locked wheel stays locked, and a
 //! rough-road run with the 3D enveloping model (road planes at RK4's stage positions)
-//! stays finite.
+//! stays finite, and the bench's rough-road run follows a 0.25 ms reference.
 
 mod common;
 
 use common::{channel, default_file, flat};
 use ringtire_tire::envelope::{EnvelopeParams, RoadContact};
 use ringtire_tire::{RigidRing, RingOverrides};
+use ringtire_vehicle::bench::RingRun;
 use ringtire_vehicle::{Controls, InitialConditions, Vehicle};
 
 /// The vehicle step for rigid-ring tires [s] (`docs/vehicle.md`, integration).
@@ -52,7 +53,7 @@ fn run(
     for k in 0..steps {
         let c = controls(v.time());
         v.step(h, &c, &flat()).expect("finite run");
-        if k % every == 0 {
+        if k.is_multiple_of(every) {
             v.sample(&mut buf);
             for (o, &j) in out.iter_mut().zip(&idx) {
                 o.push(buf[j]);
@@ -190,4 +191,62 @@ fn a_rough_road_run_with_enveloping_stays_finite() {
     );
     let speed = v.measurements().speed;
     assert!((speed - 80.0 / 3.6).abs() < 3.0, "speed {speed}");
+}
+
+/// Channels of the `vehicle_ring_rtf` run (class C road, 80 km/h, light steer and
+/// throttle) over 3 s at step `h`, sampled every 6 ms: the run's channel names and one row
+/// per sample.
+fn rough_road_trace(bench: &RingRun, h: f64) -> (Vec<String>, Vec<Vec<f64>>) {
+    let every = (6e-3 / h).round() as usize;
+    let (mut names, mut rows, mut k) = (Vec::new(), Vec::new(), 0usize);
+    bench.run_with_step(h, 3.0, |v| {
+        if names.is_empty() {
+            names = v.channels().into_iter().map(|c| c.name).collect();
+        }
+        if k.is_multiple_of(every) {
+            let mut row = vec![0.0; names.len()];
+            v.sample(&mut row);
+            rows.push(row);
+        }
+        k += 1;
+    });
+    (names, rows)
+}
+
+/// The bench's 2 ms step on the class C road against a 0.25 ms reference of the same run:
+/// RMS difference over the reference's standard deviation, per wheel. Measured (2 ms, 3 s;
+/// `docs/vehicle.md`, integration): Fz ≤ 4.4 %, Fy ≤ 6.7 %, Fx ≤ 36 %, wheel speed ≤ 14.3 %;
+/// the limits below leave a margin of 1.25–1.5 and fail at 2.5 ms (Fy 22 %, Fx 53 %,
+/// wheel speed 22 %) and at 3 ms (the light-load slip lags beyond RK4's stability).
+#[test]
+fn the_bench_step_follows_a_fine_reference_on_the_rough_road() {
+    let bench = RingRun::new();
+    let (names, reference) = rough_road_trace(&bench, 2.5e-4);
+    let (_, coarse) = rough_road_trace(&bench, STEP_S);
+    assert_eq!(coarse.len(), reference.len());
+    let limits = [
+        ("fz", 0.06),
+        ("fy", 0.10),
+        ("fx", 0.45),
+        ("wheel_speed", 0.18),
+    ];
+    for (quantity, limit) in limits {
+        for wheel in ringtire_vehicle::WHEELS {
+            let name = format!("{quantity}_{wheel}");
+            let j = names.iter().position(|n| *n == name).expect("channel");
+            let r: Vec<f64> = reference.iter().map(|row| row[j]).collect();
+            let c: Vec<f64> = coarse.iter().map(|row| row[j]).collect();
+            let n = r.len() as f64;
+            let mean = r.iter().sum::<f64>() / n;
+            let sigma = (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
+            let rms = (c.iter().zip(&r).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / n).sqrt();
+            eprintln!("{name}: {:.2} % of sigma", 100.0 * rms / sigma);
+            assert!(
+                rms < limit * sigma,
+                "{name}: 2 ms is {:.1} % of sigma from the 0.25 ms run (limit {:.0} %)",
+                100.0 * rms / sigma,
+                100.0 * limit
+            );
+        }
+    }
 }
