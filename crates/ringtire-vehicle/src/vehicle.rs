@@ -270,8 +270,8 @@ struct WheelSystem<'a, T: Tire> {
 enum Hub<'a> {
     /// Evaluate the tires at the current state.
     Evaluate,
-    /// Only set up the wheels' held inputs (the tires are evaluated in `advance_wheel`;
-    /// the accelerations of this evaluation are discarded).
+    /// Only set up the wheels' held inputs (the tires are evaluated in `advance_wheel`);
+    /// the chassis is not solved, the evaluation's accelerations are left at zero.
     Deferred,
     /// The wheels' mean wrenches over the step (outputs from the last sample).
     Mean(&'a [HubWrench; 4]),
@@ -739,6 +739,9 @@ impl<T: Tire> Vehicle<T> {
         );
         let arb = [arb_f.0, arb_f.1, arb_r.0, arb_r.1];
         let stateful = <T::State as OdeState>::LEN > 0;
+        // The wheels' held inputs are set up for their RK4 by the evaluation at the start of
+        // a step; the mean-wrench pass at the same state would only write them again.
+        let sets_up = stateful && !matches!(hub, Hub::Mean(_));
         for i in 0..4 {
             let c = self.corners[i];
             let kin = kins[i];
@@ -762,12 +765,14 @@ impl<T: Tire> Vehicle<T> {
             let (t_b, i_eff, drift) = if stateful {
                 // The spin is integrated with the tire state in `step` (RK4); the brake is
                 // the rig's friction rule with the lock decided after each step.
-                self.held[i] = HeldWheel {
-                    input,
-                    drive: t_d,
-                    capacity,
-                    travel: HeldTravel::default(),
-                };
+                if sets_up {
+                    self.held[i] = HeldWheel {
+                        input,
+                        drive: t_d,
+                        capacity,
+                        travel: HeldTravel::default(),
+                    };
+                }
                 let t_b = ring_brake_torque(self.locked[i], capacity, t_tire + t_d, st.spin[i]);
                 (t_b, c.spin_inertia, 0.0)
             } else {
@@ -846,7 +851,7 @@ impl<T: Tire> Vehicle<T> {
             };
             let q_held = mi * (g_B.dot(&e) - e.dot(&(wv + ci)));
             q_travel[i] = f_B.dot(&e) + m_B.dot(&kin.drot_ds) + q_susp + q_held;
-            if stateful {
+            if sets_up {
                 // The body's acceleration over the step, estimated by the last step's.
                 let a_body = &self.sample;
                 let u_a = e.dot(&a_body.body_accel) + re.dot(&a_body.body_ang_accel);
@@ -862,6 +867,10 @@ impl<T: Tire> Vehicle<T> {
                     mass: mi * path_norm[i],
                 };
             }
+        }
+        if matches!(hub, Hub::Deferred) {
+            // Only the set-up: the chassis is solved with the wheels' mean wrenches.
+            return ev;
         }
         force -= m_total * wv;
         let mut schur = SMatrix::<f64, 6, 6>::zeros();
