@@ -674,13 +674,11 @@ fn scan<const NB: usize>(
         }
         let (ahead, behind) = (blocks(n + d), blocks(n - d));
         let zl = Block::splat(zl);
-        let mut g = Block::splat(f64::NEG_INFINITY);
         for k in 0..NB {
             // samples are finite: plain comparisons instead of NaN-aware max
             z[k] = greater(greater(behind[k], ahead[k]) - zl, z[k]);
-            g = greater(slack[k] - z[k], g);
         }
-        open = largest(g);
+        open = largest((1..NB).fold(slack[0] - z[0], |g, k| greater(slack[k] - z[k], g)));
     }
     best.copy_from_slice(&z);
 }
