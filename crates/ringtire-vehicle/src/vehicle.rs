@@ -204,6 +204,9 @@ pub struct Vehicle<T: Tire> {
     scratch: Vec<f64>,
     /// The end planes of the last [`Vehicle::step_on`] (the next one's start planes).
     carried_planes: Option<[EffectivePlane; 4]>,
+    /// The corner kinematics and wheel angles of the last set-up evaluation
+    /// ([`Hub::Deferred`]), for the mean-wrench pass at the same chassis state.
+    set_up: Option<SetUp>,
 }
 
 /// What one wheel's tire, spin and travel integration holds over a vehicle step: the tire
@@ -276,6 +279,13 @@ enum Hub<'a> {
     /// The wheels' mean wrenches over the step (outputs from the last sample).
     Mean(&'a [HubWrench; 4]),
 }
+
+/// The corner kinematics at the travels and the wheel angles (steer, camber rotation,
+/// rack travel, steer rates) of one chassis state.
+type SetUp = (
+    [crate::suspension::CornerKinematics; 4],
+    ([f64; 4], [f64; 4], f64, [f64; 2]),
+);
 
 /// RK4 stage weights (Hairer, Nørsett & Wanner 1993, Table II.1.2).
 const RK4_WEIGHTS: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
@@ -503,6 +513,7 @@ impl<T: Tire> Vehicle<T> {
             warnings: Vec::new(),
             scratch: vec![0.0; n_tire + 3],
             carried_planes: None,
+            set_up: None,
         };
         v.gearbox = Gearbox::for_speed(&v.params.driveline, init.speed, 0.2);
         v.settle(init, planes, &wheel_load)?;
@@ -685,9 +696,19 @@ impl<T: Tire> Vehicle<T> {
     fn evaluate(&mut self, planes: &[EffectivePlane; 4], h: f64, hub: Hub<'_>) -> Evaluation {
         let st = self.state;
         let p = &self.params;
-        let kins: [crate::suspension::CornerKinematics; 4] =
-            std::array::from_fn(|i| self.kin(i, st.travel[i]));
-        let (steer, camber, rack, steer_rate) = self.wheel_angles_with(&st, &kins);
+        // The mean-wrench pass is at the state of the set-up (only the spins have moved).
+        let (kins, angles) = match (hub, self.set_up.take()) {
+            (Hub::Mean(_), Some(set_up)) => set_up,
+            _ => {
+                let kins: [crate::suspension::CornerKinematics; 4] =
+                    std::array::from_fn(|i| self.kin(i, st.travel[i]));
+                (kins, self.wheel_angles_with(&st, &kins))
+            }
+        };
+        if matches!(hub, Hub::Deferred) {
+            self.set_up = Some((kins, angles));
+        }
+        let (steer, camber, rack, steer_rate) = angles;
         let r_EB = st.q_EB.to_rotation_matrix();
         let r_BE = r_EB.inverse();
         let g_B = r_BE * Vec3::new(0.0, 0.0, -GRAVITY);
@@ -745,9 +766,14 @@ impl<T: Tire> Vehicle<T> {
         for i in 0..4 {
             let c = self.corners[i];
             let kin = kins[i];
-            let input = self.tire_input_with(
-                i, &st, &r_EB, planes[i], steer_rate, steer[i], camber[i], &kin,
-            );
+            // The mean-wrench pass reads only the carrier's orientation, which the set-up
+            // held for the wheel's RK4.
+            let input = match hub {
+                Hub::Mean(_) if stateful => self.held[i].input,
+                _ => self.tire_input_with(
+                    i, &st, &r_EB, planes[i], steer_rate, steer[i], camber[i], &kin,
+                ),
+            };
             let out = match hub {
                 Hub::Evaluate => self.tire.evaluate(&self.tire_state[i], &input).1,
                 Hub::Deferred => TireOutput::default(),
