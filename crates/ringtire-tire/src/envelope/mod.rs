@@ -159,6 +159,8 @@ pub struct Enveloper {
     padding: Vec<Block>,
     /// Scratch: the search's running maxima per row block.
     best: Vec<Block>,
+    /// The search over the row blocks: the first block of each chunk and its scan.
+    scans: Vec<(usize, Scan)>,
     /// Path state.
     travel: f64,
     ground: Option<(f64, f64)>,
@@ -219,6 +221,19 @@ impl Enveloper {
                 })
                 .collect(),
             best: vec![Block::ZERO; blocks],
+            scans: (0..blocks)
+                .step_by(CHUNK)
+                .map(|first| {
+                    let scan: Scan = match (blocks - first).min(CHUNK) {
+                        1 => scan::<1>,
+                        2 => scan::<2>,
+                        3 => scan::<3>,
+                        4 => scan::<4>,
+                        _ => scan::<CHUNK>,
+                    };
+                    (first, scan)
+                })
+                .collect(),
             travel: 0.0,
             ground: None,
             heading: (1.0, 0.0),
@@ -460,25 +475,20 @@ impl Enveloper {
         }
         // The rows in chunks of up to CHUNK blocks (all 10 rows of the .tir's grid in one),
         // each scanned by `scan` with a block count known at compile time.
-        let best = &mut self.best[..];
-        for (c, (best, slack)) in best
-            .chunks_mut(CHUNK)
-            .zip(self.row_max.chunks(CHUNK))
-            .enumerate()
-        {
-            let scan = match best.len() {
-                1 => scan::<1>,
-                2 => scan::<2>,
-                3 => scan::<3>,
-                4 => scan::<4>,
-                _ => scan::<CHUNK>,
-            };
-            scan(&self.fine, &self.contour, n, c * CHUNK, slack, best);
+        let blocks = self.best.len();
+        for &(first, scan) in &self.scans {
+            let chunk = first..(first + CHUNK).min(blocks);
+            let (slack, best) = (&self.row_max[chunk.clone()], &mut self.best[chunk]);
+            scan(&self.fine, &self.contour, n, first, slack, best);
         }
-        let rows = &wide::bytemuck::cast_slice::<Block, f64>(best)[..nw];
+        let rows = &wide::bytemuck::cast_slice::<Block, f64>(&self.best)[..nw];
         let node = self.nodes.slot_mut(n);
-        node[..nw].copy_from_slice(rows);
-        node[nw] = rows.iter().fold(0.0, |s, &z| s + z);
+        let mut sum = 0.0;
+        for (z, &b) in node[..nw].iter_mut().zip(rows) {
+            *z = b;
+            sum += b;
+        }
+        node[nw] = sum;
         node[nw + 1] = row_moment(&self.rows_y, rows);
     }
 
@@ -504,9 +514,12 @@ impl Enveloper {
                 if stepped && (self.samples.get(range.0 - 1, k).simd_lt(*r) | pad).all() {
                     *r = greater(self.samples.get(range.1, k), *r);
                 } else {
-                    *r = (range.0..=range.1)
-                        .map(|i| self.samples.get(i, k))
-                        .fold(Block::splat(f64::NEG_INFINITY), |m, z| greater(z, m));
+                    *r = self.samples.fold_column(
+                        range,
+                        k,
+                        Block::splat(f64::NEG_INFINITY),
+                        |m, z| greater(z, m),
+                    );
                 }
             }
         }
@@ -637,6 +650,9 @@ fn row_moment(rows_y: &[f64], z: &[f64]) -> f64 {
 /// Row blocks the cam search treats at once (in registers): 5 blocks hold the 10 rows of
 /// the .tir's 10 × 10 grid.
 const CHUNK: usize = 5;
+
+/// The cam search over one chunk of row blocks ([`scan`] for one block count).
+type Scan = fn(&Window<Block>, &[f64], i64, usize, &[Block], &mut [Block]);
 
 /// The cam heights at node `n` of the `NB` row blocks from block `first` on (seed Eq. 2):
 /// the exact maximum of `h(x) − z_low(x − X)` over the fine points within the reach,

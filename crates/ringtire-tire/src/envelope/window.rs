@@ -70,6 +70,31 @@ impl<T: Copy + Default> Window<T> {
         self.data[self.offset(index) + j]
     }
 
+    /// Value `j` of every index in `range` (inclusive, within the window), in order,
+    /// folded by `f` from `init`.
+    #[inline]
+    pub(crate) fn fold_column<A>(
+        &self,
+        range: (i64, i64),
+        j: usize,
+        init: A,
+        mut f: impl FnMut(A, T) -> A,
+    ) -> A {
+        debug_assert!(self.lo <= range.0 && range.1 < self.hi);
+        let len = self.data.len();
+        let mut o = self.offset(range.0) + j;
+        let mut acc = init;
+        for _ in 0..(range.1 - range.0 + 1) {
+            acc = f(acc, self.data[o]);
+            // the next index's slot, past the ring buffer's end at its start
+            o += self.width;
+            if o >= len {
+                o -= len;
+            }
+        }
+        acc
+    }
+
     /// Make the window cover `need` (at most `capacity()` long), dropping slots on the
     /// far side. Returns the (up to two) index ranges that entered and must be filled.
     pub(crate) fn cover(&mut self, need: Range<i64>) -> [Range<i64>; 2] {
@@ -113,6 +138,12 @@ mod tests {
         for i in -2..6 {
             assert_eq!(w.get(i, 0), i as f64);
         }
+        // a column over the ring buffer's wrap, in index order
+        let seen = w.fold_column((-2, 5), 0, Vec::new(), |mut v, z| {
+            v.push(z);
+            v
+        });
+        assert_eq!(seen, (-2..6).map(|i| i as f64).collect::<Vec<_>>());
         // moving back re-enters slots that were overwritten
         assert_eq!(w.cover(-4..1), [-4..-2, 0..0]);
         assert_eq!(w.cover(20..22), [20..22, 0..0]);
