@@ -60,6 +60,9 @@ impl OdeState for RingState {
     }
 
     fn pack(&self, out: &mut [f64]) {
+        // One bounds check for the whole state.
+        let out: &mut [f64; Self::LEN] =
+            (&mut out[..Self::LEN]).try_into().expect("a slice of LEN");
         let v = [
             self.belt_offset,
             self.belt_velocity,
@@ -77,6 +80,7 @@ impl OdeState for RingState {
     }
 
     fn unpack(src: &[f64]) -> Self {
+        let src: &[f64; Self::LEN] = src[..Self::LEN].try_into().expect("a slice of LEN");
         let v = |i: usize| Vec3::new(src[3 * i], src[3 * i + 1], src[3 * i + 2]);
         Self {
             belt_offset: v(0),
