@@ -112,7 +112,7 @@ impl TrackProfile {
     }
 
     /// Left and right track heights at x [m].
-    #[inline]
+    #[inline(always)]
     pub fn tracks(&self, x: f64) -> (f64, f64) {
         let n = self.left.len();
         let (i, j, t) = match &self.grid {
@@ -151,12 +151,27 @@ impl TrackProfile {
     }
 }
 
-impl Road for TrackProfile {
-    #[inline]
-    fn height(&self, x: f64, y: f64) -> f64 {
+impl TrackProfile {
+    /// Height at (x, y) [m]: the tracks' heights at x, linear between the track centres.
+    #[inline(always)]
+    fn height_at(&self, x: f64, y: f64) -> f64 {
         let (l, r) = self.tracks(x);
         let t = ((y + self.half_track) / (2.0 * self.half_track)).clamp(0.0, 1.0);
         r + t * (l - r)
+    }
+}
+
+impl Road for TrackProfile {
+    #[inline]
+    fn height(&self, x: f64, y: f64) -> f64 {
+        self.height_at(x, y)
+    }
+
+    /// The same heights as [`TrackProfile::height`], in one loop (no call per point).
+    fn heights(&self, xy: &[(f64, f64)], z: &mut [f64]) {
+        for (zi, &(x, y)) in z.iter_mut().zip(xy) {
+            *zi = self.height_at(x, y);
+        }
     }
 
     #[inline]
@@ -208,6 +223,23 @@ mod tests {
         assert_eq!(r.height(1.25, 0.0), 1.0); // between the last and the first sample
         assert_eq!(r.height(1.75, 0.0), 0.5);
         assert_eq!(r.height(-0.25, 0.0), 1.0);
+    }
+
+    #[test]
+    fn batch_heights_are_the_pointwise_heights() {
+        let left: Vec<f64> = (0..50).map(|i| (0.37 * i as f64).sin() * 0.01).collect();
+        let right: Vec<f64> = left.iter().map(|z| 0.5 * z + 0.001).collect();
+        for extension in [Extension::Hold, Extension::Periodic] {
+            let r = TrackProfile::uniform(-0.3, 0.05, left.clone(), right.clone(), 1.5, extension);
+            let xy: Vec<(f64, f64)> = (0..400)
+                .map(|i| (-1.0 + 0.0093 * i as f64, -1.0 + 0.0051 * i as f64))
+                .collect();
+            let mut z = vec![0.0; xy.len()];
+            r.heights(&xy, &mut z);
+            for (&(x, y), &zi) in xy.iter().zip(&z) {
+                assert_eq!(zi.to_bits(), r.height(x, y).to_bits(), "({x}, {y})");
+            }
+        }
     }
 
     #[test]
