@@ -386,8 +386,8 @@ fn bad_parameters_and_inputs_are_rejected_or_harmless() {
 /// between enveloper updates (`step_on` updates at each half step: 39 km/h over half a
 /// 1 ms and a 1.5 ms rig step, 5.4 and 4.1 mm; 80 km/h over half a 2 ms and a 1 ms
 /// vehicle step, 22 and 11 mm), backwards, standing and jumping; with the .tir's
-/// 10 × 10 cams and with 7 × 5 (an odd row count leaves a padding lane in the search's
-/// row blocks).
+/// 10 × 10 cams, with 7 × 5 (an odd row count leaves a padding lane in the search's
+/// row blocks) and with 23 × 3 (rows in three chunks of 5, 5 and 2 blocks).
 #[test]
 fn cam_heights_equal_the_brute_force_maximum() {
     use ringtire_road::iso8608::Iso8608;
@@ -413,10 +413,15 @@ fn cam_heights_equal_the_brute_force_maximum() {
         n_length: 5,
         ..p
     };
+    let wide = EnvelopeParams {
+        n_width: 23,
+        n_length: 3,
+        ..p
+    };
     let y0 = 0.6; // between the tracks (±0.75 m): the rows see both
     for (name, road, p) in roads
         .iter()
-        .flat_map(|&(name, road)| [p, odd].map(|q| (name, road, q)))
+        .flat_map(|&(name, road)| [p, odd, wide].map(|q| (name, road, q)))
     {
         let (nw, nl) = (p.n_width, p.n_length);
         let mut env = Enveloper::new(p, B).unwrap();
