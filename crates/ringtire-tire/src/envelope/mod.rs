@@ -435,9 +435,8 @@ impl Enveloper {
                     }
                 }
                 for (block, rows) in self.samples.slot_mut(i).iter_mut().zip(zq.chunks(LANES)) {
-                    let mut lanes = [0.0; LANES];
-                    lanes[..rows.len()].copy_from_slice(rows);
-                    *block = Block::new(lanes);
+                    // padding lanes 0
+                    *block = Block::new(std::array::from_fn(|l| rows.get(l).map_or(0.0, |&z| z)));
                 }
                 let first = zq[0];
                 self.sample_level.slot_mut(i)[0] = if zq[1..].iter().all(|&z| z == first) {
