@@ -265,7 +265,8 @@ impl MagicFormula {
         } else {
             s.fz_low
         };
-        let (rl, mut rho) = vertical::loaded_radius(c, version, &st, dpi, fz_rl, r_omega);
+        let (rl, mut rho) =
+            vertical::loaded_radius(c, &self.scaled, version, &st, dpi, fz_rl, r_omega);
         // MFeval's vertical stiffness output is Fz/ρ with the load its radius used
         // (6.1/5.2: max(Fz, FZMIN) with limits on; 6.2: the limited Fz), ρ := 1e-6 at zero load.
         let fz_cz = if version == MfVersion::Mf62 {
@@ -302,7 +303,10 @@ impl MagicFormula {
         let c = &self.params.c;
         let dpi = self.dpi(s.p);
         match input.omega {
-            Some(w) if w != 0.0 => (w, radii::effective_radius(c, s.fz_u, w, dpi)),
+            Some(w) if w != 0.0 => (
+                w,
+                radii::effective_radius(c, s.fz_u, radii::free_radius(c, w), dpi),
+            ),
             _ => radii::omega_estimate(c, s.fz_u, s.kappa_u, s.vx, dpi),
         }
     }
@@ -436,26 +440,42 @@ impl MagicFormula {
     // ---- Constructive relations (cheap; for the rigid ring and the vehicle) ----
 
     /// Free radius of the spinning tyre R_Ω [m] at spin `omega` [rad/s].
+    #[inline]
     pub fn free_radius(&self, omega: f64) -> f64 {
         radii::free_radius(&self.params.c, omega)
     }
 
     /// Effective rolling radius Re [m] at load `fz` [N], spin `omega` [rad/s], pressure `p` [Pa].
     pub fn effective_rolling_radius(&self, fz: f64, omega: f64, p: f64) -> f64 {
-        radii::effective_radius(&self.params.c, fz.max(0.0), omega, self.dpi(p))
+        self.effective_rolling_radius_from(fz, self.free_radius(omega), p)
+    }
+
+    /// [`Self::effective_rolling_radius`] of the tyre whose free radius at its spin,
+    /// [`Self::free_radius`], is `r_omega` [m] (for a caller that has it already).
+    #[inline]
+    pub fn effective_rolling_radius_from(&self, fz: f64, r_omega: f64, p: f64) -> f64 {
+        radii::effective_radius(&self.params.c, fz.max(0.0), r_omega, self.dpi(p))
     }
 
     /// Vertical load [N] at deflection `rho` = R_Ω − Rl [m] (MF 5.2/6.1 explicit; MF 6.2
     /// with camber, Fx/Fy terms; bottoming included). Returns 0 for `rho` ≤ 0.
     pub fn vertical_load(&self, rho: f64, st: &VerticalState) -> f64 {
-        let c = &self.params.c;
-        let r_omega = radii::free_radius(c, st.omega);
+        let r_omega = self.free_radius(st.omega);
+        self.vertical_load_at_radius(r_omega - rho, r_omega, st)
+    }
+
+    /// [`Self::vertical_load`] at loaded radius `rl` [m] (wheel centre to the effective road
+    /// plane) of the tyre whose free radius at spin `st.omega`, [`Self::free_radius`], is
+    /// `r_omega` [m] (for a caller that has it already). Returns 0 for `rl` ≥ `r_omega`.
+    #[inline]
+    pub fn vertical_load_at_radius(&self, rl: f64, r_omega: f64, st: &VerticalState) -> f64 {
         vertical::load(
-            c,
+            &self.params.c,
+            &self.scaled,
             self.params.version,
             st,
             self.dpi(st.p),
-            r_omega - rho,
+            rl,
             r_omega,
         )
     }
@@ -466,6 +486,7 @@ impl MagicFormula {
         let r_omega = radii::free_radius(c, st.omega);
         let (rl, _) = vertical::loaded_radius(
             c,
+            &self.scaled,
             self.params.version,
             st,
             self.dpi(st.p),
@@ -481,6 +502,7 @@ impl MagicFormula {
     }
 
     /// Contact half-length a and half-width b [m] at load `fz` [N], pressure `p` [Pa].
+    #[inline]
     pub fn contact_patch(&self, fz: f64, p: f64) -> (f64, f64) {
         patch::half_length_width(&self.params.c, self.params.version, fz, self.dpi(p))
     }

@@ -18,12 +18,13 @@ pub(crate) fn cz_pressure(c: &Coefficients, dpi: f64) -> f64 {
     c.vertical.vertical_stiffness * (1.0 + c.vertical.pfz1 * dpi)
 }
 
-/// Effective rolling radius Re at load `fz` [N], spin `omega` [rad/s] [B2010 (7)].
+/// Effective rolling radius Re at load `fz` [N] of the tyre with free radius `r_omega`
+/// [m] (from the spin, [`free_radius`]) [B2010 (7)].
 #[inline]
-pub(crate) fn effective_radius(c: &Coefficients, fz: f64, omega: f64, dpi: f64) -> f64 {
+pub(crate) fn effective_radius(c: &Coefficients, fz: f64, r_omega: f64, dpi: f64) -> f64 {
     let v = &c.vertical;
     let Fz0 = v.fnomin;
-    free_radius(c, omega)
+    r_omega
         - (Fz0 / cz_pressure(c, dpi)) * (v.dreff * (v.breff * fz / Fz0).atan() + v.freff * fz / Fz0)
 }
 
@@ -40,7 +41,7 @@ pub(crate) fn omega_estimate(
     let mut omega = 0.0;
     for _ in 0..100 {
         omega = (kappa * vx + vx) / re;
-        let next = effective_radius(c, fz, omega, dpi);
+        let next = effective_radius(c, fz, free_radius(c, omega), dpi);
         let done = (next - re).abs() <= 1e-12;
         re = next;
         if done {

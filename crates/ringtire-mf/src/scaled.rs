@@ -30,11 +30,20 @@ pub(crate) struct Scaled {
     pub lky_lmuy: f64,
     /// R0/Fz0'·λt of Dt [B2010 (A60)] [m/N].
     pub dt_scale: f64,
+    /// Q_FZ1 from the vertical stiffness at nominal load [B2010 (4)] (MFeval always derives it).
+    pub q_fz1: f64,
+    /// Q_V2·R0/LONGVL of the vertical stiffness's speed factor [P2012 (A3.3)] [s].
+    pub q_v2_r0_v0: f64,
+    /// Reference tread width (1.075 − 0.5·ASPECT_RATIO)·WIDTH over 8, of MF 6.2's camber
+    /// deflection ρzγ (MFeval `calculateFz62`) [m].
+    pub rtw_8: f64,
 }
 
 impl Scaled {
     pub fn new(c: &Coefficients) -> Self {
         let s = &c.scaling;
+        let (v, d) = (&c.vertical, &c.dimension);
+        let r0 = d.unloaded_radius;
         let fz0p = s.lfzo * c.vertical.fnomin; // (4.E1)
         // Aμ = 1 and LMUV = 0: λ*μ = λ'μ = λμ (4.E7), (4.E8).
         let (lmux, lmuy) = (s.lmux, s.lmuy);
@@ -53,6 +62,9 @@ impl Scaled {
             kya_peak: c.lateral.pky1 * fz0p * s.lky, // (4.E25)
             lky_lmuy: s.lky / lmuy,                  // (A58), (4.E45)
             dt_scale: c.dimension.unloaded_radius / fz0p * s.ltr, // (A60)
+            q_fz1: ((v.vertical_stiffness * r0 / v.fnomin).powi(2) - 4.0 * v.q_fz2).sqrt(), // (4)
+            q_v2_r0_v0: v.q_v2 * (r0 / c.model.longvl), // (A3.3)
+            rtw_8: (1.075 - 0.5 * d.aspect_ratio) * d.width / 8.0,
         }
     }
 }

@@ -7,6 +7,7 @@
 #![allow(non_snake_case)]
 
 use crate::params::{Coefficients, MfVersion};
+use crate::scaled::Scaled;
 
 /// Conditions of the vertical model besides the load or deflection.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,53 +37,60 @@ impl VerticalState {
     }
 }
 
-/// Q_FZ1 from the vertical stiffness at nominal load [B2010 (4)] (MFeval always derives it).
-#[inline]
-pub(crate) fn q_fz1(c: &Coefficients) -> f64 {
-    let (R0, v) = (c.dimension.unloaded_radius, &c.vertical);
-    ((v.vertical_stiffness * R0 / v.fnomin).powi(2) - 4.0 * v.q_fz2).sqrt()
-}
-
 /// Speed, force and pressure factor of MF 5.2/6.1 [P2012 (A3.3)].
-fn factor61(c: &Coefficients, st: &VerticalState, dpi: f64) -> f64 {
-    let (R0, v) = (c.dimension.unloaded_radius, &c.vertical);
+fn factor61(c: &Coefficients, k: &Scaled, st: &VerticalState, dpi: f64) -> f64 {
+    let v = &c.vertical;
     let Fz0 = v.fnomin;
-    (1.0 + v.q_v2 * (R0 / c.model.longvl) * st.omega.abs()
+    (1.0 + k.q_v2_r0_v0 * st.omega.abs()
         - (v.q_fcx * st.fx / Fz0).powi(2)
         - (v.q_fcy * st.fy / Fz0).powi(2))
         * (1.0 + v.pfz1 * dpi)
 }
 
 /// MF 6.2 load at loaded radius `rl` and free radius `r_omega`; returns (Fz, ρz) without bottoming.
-fn fz62(c: &Coefficients, st: &VerticalState, dpi: f64, rl: f64, r_omega: f64) -> (f64, f64) {
-    let (R0, v, d) = (c.dimension.unloaded_radius, &c.vertical, &c.dimension);
+fn fz62(
+    c: &Coefficients,
+    k: &Scaled,
+    st: &VerticalState,
+    dpi: f64,
+    rl: f64,
+    r_omega: f64,
+) -> (f64, f64) {
+    let (R0, v) = (c.dimension.unloaded_radius, &c.vertical);
     let Fz0 = v.fnomin;
     let g = st.gamma;
     let q = rl / r_omega;
     let Sfyg = (v.q_fys1 + v.q_fys2 * q + v.q_fys3 * q * q) * g;
     let rho_zfr = (r_omega - rl).max(0.0);
-    let rtw = (1.075 - 0.5 * d.aspect_ratio) * d.width; // reference tread width
-    let num = (v.q_cam1 * rl + v.q_cam2 * rl * rl) * g;
-    let den = (v.q_cam1 * r_omega + v.q_cam2 * r_omega * r_omega) * g;
-    let mut rho_zg =
-        (num * num) * (rtw / 8.0) * g.tan().abs() / (den * den) - v.q_cam3 * rho_zfr * g.abs();
-    if rho_zg.is_nan() {
-        rho_zg = 0.0; // MFeval: 0/0 at γ = 0
-    }
+    // Upright, the camber deflection is MFeval's 0/0 → 0 for every rl and R_Ω: no tan.
+    let rho_zg = if g == 0.0 {
+        0.0
+    } else {
+        let num = (v.q_cam1 * rl + v.q_cam2 * rl * rl) * g;
+        let den = (v.q_cam1 * r_omega + v.q_cam2 * r_omega * r_omega) * g;
+        let rho_zg =
+            (num * num) * k.rtw_8 * g.tan().abs() / (den * den) - v.q_cam3 * rho_zfr * g.abs();
+        if rho_zg.is_nan() { 0.0 } else { rho_zg }
+    };
     let rho_z = (rho_zfr + rho_zg).max(1e-12);
-    let fcorr = (1.0 + v.q_v2 * (R0 / c.model.longvl) * st.omega.abs()
-        - (v.q_fcx * st.fx / Fz0).powi(2)
-        - ((rho_z / R0).powf(v.q_fcy2) * v.q_fcy * (st.fy - Sfyg) / Fz0).powi(2))
+    // The lateral term is an exact 0 when Q_FCY or Fy − SFyγ is: its power is then skipped
+    // (DEVIATION from the literal product only where (ρz/R0)^Q_FCY2 overflows: 0, not NaN).
+    let lateral = if v.q_fcy == 0.0 || st.fy - Sfyg == 0.0 {
+        0.0
+    } else {
+        ((rho_z / R0).powf(v.q_fcy2) * v.q_fcy * (st.fy - Sfyg) / Fz0).powi(2)
+    };
+    let fcorr = (1.0 + k.q_v2_r0_v0 * st.omega.abs() - (v.q_fcx * st.fx / Fz0).powi(2) - lateral)
         * (1.0 + v.pfz1 * dpi);
     let x = rho_z / R0;
-    (fcorr * (q_fz1(c) * x + v.q_fz2 * x * x) * Fz0, rho_z)
+    (fcorr * (k.q_fz1 * x + v.q_fz2 * x * x) * Fz0, rho_z)
 }
 
 /// Deflection ρ = R_Ω − Rl at which the 5.2/6.1 law gives `fz` (no bottoming).
-fn deflection61(c: &Coefficients, st: &VerticalState, dpi: f64, fz: f64) -> f64 {
+fn deflection61(c: &Coefficients, k: &Scaled, st: &VerticalState, dpi: f64, fz: f64) -> f64 {
     let (R0, v) = (c.dimension.unloaded_radius, &c.vertical);
-    let ext = factor61(c, st, dpi) * v.fnomin;
-    let (A, B) = (v.q_fz2, q_fz1(c));
+    let ext = factor61(c, k, st, dpi) * v.fnomin;
+    let (A, B) = (v.q_fz2, k.q_fz1);
     let x = if A == 0.0 {
         fz / (ext * B)
     } else {
@@ -106,6 +114,7 @@ fn bottoming(c: &Coefficients, rl: f64) -> f64 {
 /// effective road plane), free radius `r_omega`, including bottoming.
 pub(crate) fn load(
     c: &Coefficients,
+    k: &Scaled,
     version: MfVersion,
     st: &VerticalState,
     dpi: f64,
@@ -117,12 +126,12 @@ pub(crate) fn load(
             if rl >= r_omega {
                 0.0
             } else {
-                fz62(c, st, dpi, rl, r_omega).0
+                fz62(c, k, st, dpi, rl, r_omega).0
             }
         }
         _ => {
             let x = ((r_omega - rl) / c.dimension.unloaded_radius).max(0.0);
-            factor61(c, st, dpi) * (q_fz1(c) * x + c.vertical.q_fz2 * x * x) * c.vertical.fnomin
+            factor61(c, k, st, dpi) * (k.q_fz1 * x + c.vertical.q_fz2 * x * x) * c.vertical.fnomin
         }
     };
     fz.max(0.0) + bottoming(c, rl)
@@ -132,6 +141,7 @@ pub(crate) fn load(
 /// MF 6.2 solves the load law by MFeval's secant iteration.
 pub(crate) fn loaded_radius(
     c: &Coefficients,
+    k: &Scaled,
     version: MfVersion,
     st: &VerticalState,
     dpi: f64,
@@ -146,7 +156,7 @@ pub(crate) fn loaded_radius(
             // |Fx|, |Fy| (Q_FCY2 < 0); this picks MFeval's.
             let R0 = c.dimension.unloaded_radius;
             let tol = c.vertical.fnomin * 1e-6;
-            let f = |rl: f64| fz62(c, st, dpi, rl, r_omega).0 - fz;
+            let f = |rl: f64| fz62(c, k, st, dpi, rl, r_omega).0 - fz;
             let (mut x0, mut x1) = (0.95 * R0, R0);
             let (mut y0, mut y1) = (f(x0), f(x1));
             let mut x = x1;
@@ -172,16 +182,16 @@ pub(crate) fn loaded_radius(
             {
                 // DEVIATION: where MFeval's secant fails (it returns ±Inf, e.g. at loads far
                 // below FZMIN) or the tyre bottoms, bisect the physical law with bottoming.
-                let rl = bisect_load(c, version, st, dpi, fz, r_omega);
+                let rl = bisect_load(c, k, version, st, dpi, fz, r_omega);
                 return (rl, (r_omega - rl).max(1e-12));
             }
-            (x, fz62(c, st, dpi, x, r_omega).1)
+            (x, fz62(c, k, st, dpi, x, r_omega).1)
         }
         _ => {
-            let rho = deflection61(c, st, dpi, fz);
+            let rho = deflection61(c, k, st, dpi, fz);
             let rl = (r_omega - rho).max(0.0);
             if rl < c.dimension.rim_radius + c.vertical.bottom_offst {
-                let rl = bisect_load(c, version, st, dpi, fz, r_omega);
+                let rl = bisect_load(c, k, version, st, dpi, fz, r_omega);
                 return (rl, r_omega - rl);
             }
             (rl, rho)
@@ -192,6 +202,7 @@ pub(crate) fn loaded_radius(
 /// The loaded radius where [`load`] (with bottoming) equals `fz`, by bisection on [0, R_Ω].
 fn bisect_load(
     c: &Coefficients,
+    k: &Scaled,
     version: MfVersion,
     st: &VerticalState,
     dpi: f64,
@@ -201,11 +212,78 @@ fn bisect_load(
     let (mut lo, mut hi) = (0.0, r_omega);
     for _ in 0..80 {
         let mid = 0.5 * (lo + hi);
-        if load(c, version, st, dpi, mid, r_omega) > fz {
+        if load(c, k, version, st, dpi, mid, r_omega) > fz {
             lo = mid;
         } else {
             hi = mid;
         }
     }
     0.5 * (lo + hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{MagicFormula, VerticalState};
+
+    fn tyre() -> MagicFormula {
+        let text = include_str!("../../../data/tir/TNO_car205_60R15.tir");
+        MagicFormula::from_tir_str(text, "TNO_car205_60R15.tir").unwrap()
+    }
+
+    /// The upright shortcut (no camber deflection at γ = 0) is the limit of the law as
+    /// γ → 0, and the skipped lateral term is the limit as Fy → SFyγ (MF 6.2 file).
+    #[test]
+    fn exact_zero_shortcuts_are_limits() {
+        let t = tyre();
+        for rho in [0.002, 0.01, 0.02, 0.04] {
+            let st = |gamma: f64, fy: f64| VerticalState {
+                gamma,
+                omega: 60.0,
+                p: 2.0e5,
+                fx: 300.0,
+                fy,
+            };
+            let upright = t.vertical_load(rho, &st(0.0, 500.0));
+            let near = t.vertical_load(rho, &st(1e-9, 500.0));
+            assert!(upright > 0.0);
+            assert!(
+                (near - upright).abs() <= 1e-6 * upright,
+                "ρ {rho}: {near} vs {upright}"
+            );
+            // Fy = 0 at γ = 0: SFyγ = 0 and the term vanishes; Fy = ±1e-9 N approaches it.
+            let zero = t.vertical_load(rho, &st(0.0, 0.0));
+            for fy in [1e-9, -1e-9] {
+                let near = t.vertical_load(rho, &st(0.0, fy));
+                assert!(
+                    (near - zero).abs() <= 1e-12 * zero,
+                    "ρ {rho}: {near} vs {zero}"
+                );
+            }
+        }
+    }
+
+    /// The load at a loaded radius with the caller's R_Ω is the load at the deflection
+    /// R_Ω − Rl, bit for bit where Rl ≥ R_Ω/2 (Sterbenz), and the rolling radius likewise.
+    #[test]
+    fn caller_free_radius_is_the_same_number() {
+        let t = tyre();
+        let st = VerticalState {
+            gamma: -0.02,
+            omega: 70.0,
+            p: 2.2e5,
+            fx: 0.0,
+            fy: 0.0,
+        };
+        let r_omega = t.free_radius(st.omega);
+        for i in 0..=1000 {
+            let rl = r_omega * (0.5 + 0.5 * i as f64 / 1000.0);
+            let a = t.vertical_load_at_radius(rl, r_omega, &st);
+            let b = t.vertical_load(r_omega - rl, &st);
+            assert_eq!(a.to_bits(), b.to_bits(), "rl {rl}");
+            let fz = 40.0 * i as f64;
+            let re = t.effective_rolling_radius_from(fz, r_omega, st.p);
+            let re_omega = t.effective_rolling_radius(fz, st.omega, st.p);
+            assert_eq!(re.to_bits(), re_omega.to_bits(), "fz {fz}");
+        }
+    }
 }

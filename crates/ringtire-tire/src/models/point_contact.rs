@@ -31,6 +31,7 @@ pub(crate) struct PointContact {
 impl PointContact {
     /// Geometry, MF vertical load (with VERTICAL_DAMPING on the deflection rate) and
     /// slip velocities at `input` [P2012 §2.2, (2.5)].
+    #[inline]
     pub fn new(mf: &MagicFormula, input: &TireInput, inflation: f64) -> Self {
         let r = input.r_EC;
         let e_yc = r * Vec3::y();
@@ -50,9 +51,12 @@ impl PointContact {
             fx: 0.0,
             fy: 0.0,
         };
-        let rho = mf.free_radius(input.omega_rim) - rl;
-        let fz_el = if touching && rho > 0.0 {
-            mf.vertical_load(rho, &st)
+        // R_Ω once for the load and the rolling radius. The load at rl itself, not at
+        // R_Ω − (R_Ω − rl): the same number wherever rl ≥ R_Ω/2 (Sterbenz: both
+        // differences exact).
+        let r_omega = mf.free_radius(input.omega_rim);
+        let fz_el = if touching && rl < r_omega {
+            mf.vertical_load_at_radius(rl, r_omega, &st)
         } else {
             0.0
         };
@@ -70,7 +74,7 @@ impl PointContact {
         let v_p = input.v_EC_E + input.w_EC_E.cross(&lever);
         let vcx = v_p.dot(&geo.x_w);
         let vcy = v_p.dot(&geo.y_w);
-        let re = mf.effective_rolling_radius(fz, input.omega_rim, pressure);
+        let re = mf.effective_rolling_radius_from(fz, r_omega, pressure);
         Self {
             geo,
             lever,
@@ -86,6 +90,7 @@ impl PointContact {
 
     /// The hub wrench and diagnostics of contact forces (fx, fy, mx, my, mz) in W.
     #[allow(clippy::too_many_arguments)]
+    #[inline]
     pub fn output(
         &self,
         mf: &MagicFormula,
