@@ -10,6 +10,7 @@ pub mod atomic_file;
 pub mod channel;
 pub mod ode;
 pub mod stopwatch;
+pub mod units;
 
 pub use channel::Channel;
 pub use ode::{AdaptiveError, DormandPrince45, OdeState, Rk4, System};

@@ -428,7 +428,10 @@ impl AxleFile {
                 &key("wheel_centre_height_m"),
                 self.wheel_centre_height_m,
             )?,
-            tire_pressure: positive(&key("tire_pressure_bar"), self.tire_pressure_bar)? * 1e5,
+            tire_pressure: ringtire_core::units::pascal_from_bar(positive(
+                &key("tire_pressure_bar"),
+                self.tire_pressure_bar,
+            )?),
             spring_ratio: positive(&key("spring_motion_ratio"), self.spring_motion_ratio)?,
             spring: Table::scaled(
                 &key("spring_force_n"),

@@ -155,7 +155,10 @@ impl<T: Tire> Rig<T> {
     pub fn new(tire: T, config: RigConfig, plane: EffectivePlane) -> Result<Self, TireError> {
         let support = config.validate()?;
         let spin_inertia = config.rim_inertia_kgm2 + tire.rim_share().i_polar;
-        let pressure = config.pressure_bar.map(|b| b * 1e5).unwrap_or(0.0);
+        let pressure = config
+            .pressure_bar
+            .map(ringtire_core::units::pascal_from_bar)
+            .unwrap_or(0.0);
         let n = T::State::LEN + RIG_STATES;
         let pieces = Cell::new((0.0, f64::NEG_INFINITY, Drive::from(&config, &support, 0.0)));
         let mut rig = Self {
