@@ -21,34 +21,33 @@ fn print_channels<T: ringtire_tire::Tire>(v: &Vehicle<T>, out: &mut Vec<f64>) {
     println!("{}", line.join(" "));
 }
 
+/// Build a bench with `build`, then `run` it N times (N the next argument, default 1)
+/// and print the simulated time.
+fn count<B>(
+    args: &mut impl Iterator<Item = String>,
+    build: impl FnOnce() -> B,
+    run: impl Fn(&B) -> f64,
+) {
+    let n: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
+    let bench = build();
+    let simulated: f64 = (0..n).map(|_| run(&bench)).sum();
+    println!("simulated {simulated} s");
+}
+
 fn main() {
     let mut args = std::env::args().skip(1);
     let only = args.next();
     match only.as_deref() {
-        Some("mf-count") => {
-            let n: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
-            let bench = MfRun::new();
-            let simulated: f64 = (0..n).map(|_| bench.run(|_| ())).sum();
-            println!("simulated {simulated} s");
-            return;
-        }
+        Some("mf-count") => return count(&mut args, MfRun::new, |b| b.run(|_| ())),
+        Some("ring-count") => return count(&mut args, RingRun::new, |b| b.run(|_| ())),
         Some("mf-trace") => {
-            let bench = MfRun::new();
             let mut out = Vec::new();
-            bench.run(|v| print_channels(v, &mut out));
-            return;
-        }
-        Some("ring-count") => {
-            let n: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
-            let bench = RingRun::new();
-            let simulated: f64 = (0..n).map(|_| bench.run(|_| ())).sum();
-            println!("simulated {simulated} s");
+            MfRun::new().run(|v| print_channels(v, &mut out));
             return;
         }
         Some("ring-trace") => {
-            let bench = RingRun::new();
             let mut out = Vec::new();
-            bench.run(|v| print_channels(v, &mut out));
+            RingRun::new().run(|v| print_channels(v, &mut out));
             return;
         }
         Some("mf-accuracy") => {
