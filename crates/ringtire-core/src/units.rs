@@ -1,20 +1,17 @@
 //! Unit conversions at the file boundary that must be exact for decimal inputs.
 
 /// Pressure in Pa of `bar` given in bar: the f64 nearest to the decimal value written,
-/// times 10⁵ (the decimal point moved, not a binary product), so that a file's
-/// `2.2` bar is exactly the 220000 Pa a .tir writes as NOMPRES. `bar * 1e5` gives
+/// times 10⁵ (the decimal point moved, not a binary product), so that a file's `2.2` bar
+/// is exactly the 220000 Pa an SI-unit .tir writes as NOMPRES. `bar * 1e5` gives
 /// 220000.00000000003 there, which makes the Magic Formula's pressure terms (dpi) a
 /// rounding residue instead of exactly zero, and costs a `powf` per evaluation.
 /// Non-finite values pass through as `bar * 1e5`.
 pub fn pascal_from_bar(bar: f64) -> f64 {
-    // `{}` prints the shortest decimal that reads back as `bar`; shifting its exponent
+    // `{}` prints the shortest decimal that reads back as `bar`; appending the exponent
     // and parsing rounds the scaled decimal correctly.
-    format!("{bar:e}")
-        .split_once('e')
-        .and_then(|(mantissa, exp)| {
-            let exp: i32 = exp.parse().ok()?;
-            format!("{mantissa}e{}", exp + 5).parse().ok()
-        })
+    format!("{bar}e5")
+        .parse()
+        .ok()
         .filter(|p: &f64| p.is_finite())
         .unwrap_or(bar * 1e5)
 }

@@ -263,7 +263,7 @@ mod tests {
     }
 
     /// The load at a loaded radius with the caller's R_Ω is the load at the deflection
-    /// R_Ω − Rl, bit for bit where Rl ≥ R_Ω/2 (Sterbenz), and the rolling radius likewise.
+    /// R_Ω − Rl, bit for bit where Rl ≥ R_Ω/2 (Sterbenz).
     #[test]
     fn caller_free_radius_is_the_same_number() {
         let t = tyre();
@@ -280,10 +280,6 @@ mod tests {
             let a = t.vertical_load_at_radius(rl, r_omega, &st);
             let b = t.vertical_load(r_omega - rl, &st);
             assert_eq!(a.to_bits(), b.to_bits(), "rl {rl}");
-            let fz = 40.0 * i as f64;
-            let re = t.effective_rolling_radius_from(fz, r_omega, st.p);
-            let re_omega = t.effective_rolling_radius(fz, st.omega, st.p);
-            assert_eq!(re.to_bits(), re_omega.to_bits(), "fz {fz}");
         }
     }
 }

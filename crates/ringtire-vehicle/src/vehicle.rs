@@ -58,7 +58,7 @@ const SPIN_STIFFNESS_REFRESH: u32 = 32;
 const SLIP_RATE_STEP: f64 = 0.2;
 
 /// Most sub-steps of one step.
-const MAX_SUBSTEPS: f64 = 64.0;
+const MAX_SUBSTEPS: usize = 64;
 
 /// Wheel names in the fixed order FL, FR, RL, RR.
 pub const WHEELS: [&str; 4] = ["fl", "fr", "rl", "rr"];
@@ -200,6 +200,8 @@ pub struct Vehicle<T: Tire> {
     /// and that step [s] (for the lag's linearly varying input).
     compliance_input: Option<([Vec3; 4], f64)>,
     lifted: [bool; 4],
+    /// Whether a step already needed more than [`MAX_SUBSTEPS`] (warned once).
+    substeps_capped: bool,
     warnings: Vec<String>,
     scratch: Vec<f64>,
     /// The end planes of the last [`Vehicle::step_on`] (the next one's start planes).
@@ -510,6 +512,7 @@ impl<T: Tire> Vehicle<T> {
             spin_history: None,
             compliance_input: None,
             lifted: [false; 4],
+            substeps_capped: false,
             warnings: Vec::new(),
             scratch: vec![0.0; n_tire + 3],
             carried_planes: None,
@@ -829,8 +832,10 @@ impl<T: Tire> Vehicle<T> {
                 // extrapolated from the last step's (the spin's own change is implicit):
                 // the update is implicit Euler with the forcing at the end of the step,
                 // which removes the lag of h that a held forcing gives the spin.
+                // Not across a lift-off or touchdown (the torque jumps there).
+                let touch_changed = (out.contact.fz <= 0.0) != self.lifted[i];
                 let drift = match self.spin_history {
-                    Some((torque, spin, h_last)) => {
+                    Some((torque, spin, h_last)) if !touch_changed => {
                         (t_tire - torque[i] - self.spin_stiffness[i] * (st.spin[i] - spin[i]))
                             * (h / h_last)
                     }
@@ -978,7 +983,7 @@ impl<T: Tire> Vehicle<T> {
     /// explicitly, at a rate λ ≈ Σ (∂Fx/∂Vsx) / m with ∂Fx/∂Vsx = −(∂T/∂ω)/Re² from the
     /// spin stiffness; the step is split so that each part has h·λ ≤
     /// [`SLIP_RATE_STEP`] (one part at road speeds, several near standstill).
-    fn substeps(&self, h: f64) -> usize {
+    fn substeps(&mut self, h: f64) -> usize {
         if <T::State as OdeState>::LEN > 0 {
             return 1;
         }
@@ -993,8 +998,18 @@ impl<T: Tire> Vehicle<T> {
             })
             .sum();
         let parts = (h * damping / self.total_mass() / SLIP_RATE_STEP).ceil();
+        if parts > MAX_SUBSTEPS as f64 && !self.substeps_capped {
+            self.substeps_capped = true;
+            self.warnings.push(format!(
+                "step {h} s needs {parts} sub-steps for the tires' low-speed slip rate at \
+                 t = {:.3} s; capped at {MAX_SUBSTEPS} (h·λ = {:.2} > {SLIP_RATE_STEP}): use a \
+                 shorter step",
+                self.time,
+                parts * SLIP_RATE_STEP / MAX_SUBSTEPS as f64
+            ));
+        }
         if parts > 1.0 {
-            parts.min(MAX_SUBSTEPS) as usize
+            (parts as usize).min(MAX_SUBSTEPS)
         } else {
             1
         }
@@ -1141,10 +1156,18 @@ impl<T: Tire> Vehicle<T> {
                 st.spin[i] += h * ev.spin_accel[i];
             }
         }
-        st.p_E += h * (st.q_EB * st.v_B);
-        st.q_EB = UnitQuaternion::new_normalize(
-            (st.q_EB * UnitQuaternion::from_scaled_axis(h * st.w_B)).into_inner(),
-        );
+        if n == 0 {
+            // Leapfrog: the half-step velocity carried at the half-step orientation.
+            let turn = UnitQuaternion::from_scaled_axis(0.5 * h * st.w_B);
+            let q_half = st.q_EB * turn;
+            st.p_E += h * (q_half * st.v_B);
+            st.q_EB = UnitQuaternion::new_normalize((q_half * turn).into_inner());
+        } else {
+            st.p_E += h * (st.q_EB * st.v_B);
+            st.q_EB = UnitQuaternion::new_normalize(
+                (st.q_EB * UnitQuaternion::from_scaled_axis(h * st.w_B)).into_inner(),
+            );
+        }
         let p = &self.params;
         if self.lag_gains.0 != h {
             let compliance = [p.front.compliance.lag, p.rear.compliance.lag];
@@ -1163,9 +1186,14 @@ impl<T: Tire> Vehicle<T> {
             .tire
             .map(|t| Vec3::new(t.contact.fx, t.contact.fy, t.contact.mz));
         let input_rate = match self.compliance_input {
-            Some((last, h_last)) if n == 0 => {
-                std::array::from_fn(|i| (compliance_input[i] - last[i]) / h_last)
-            }
+            Some((last, h_last)) if n == 0 => std::array::from_fn(|i| {
+                // held across a lift-off or touchdown (the forces jump there)
+                if (ev.tire[i].contact.fz <= 0.0) == self.lifted[i] {
+                    (compliance_input[i] - last[i]) / h_last
+                } else {
+                    Vec3::zeros()
+                }
+            }),
             _ => [Vec3::zeros(); 4],
         };
         if n == 0 {
@@ -1298,6 +1326,17 @@ impl<T: Tire> Vehicle<T> {
         (self.state.v_B + k * a, self.state.w_B + k * alpha)
     }
 
+    /// The state with the body velocities at its positions' time (the leapfrog's
+    /// half-step velocities predicted on; the state itself with a tire that has a state).
+    fn current_state(&self) -> ChassisState {
+        let (v_B, w_B) = self.predicted_velocities();
+        ChassisState {
+            v_B,
+            w_B,
+            ..self.state
+        }
+    }
+
     fn check_finite(&self) -> Result<(), VehicleError> {
         let st = &self.state;
         let ok = st
@@ -1325,7 +1364,7 @@ impl<T: Tire> Vehicle<T> {
 
     /// The tire inputs of the current state on `planes` (FL, FR, RL, RR).
     pub fn tire_inputs(&self, planes: &[EffectivePlane; 4]) -> [TireInput; 4] {
-        let st = &self.state;
+        let st = &self.current_state();
         let kins = std::array::from_fn(|i| self.kin(i, st.travel[i]));
         let (steer, camber, _, _) = self.wheel_angles_with(st, &kins);
         let r_EB = st.q_EB.to_rotation_matrix();
@@ -1436,12 +1475,7 @@ impl<T: Tire> Vehicle<T> {
 
     /// Measurements for drivers and controllers (current state).
     pub fn measurements(&self) -> Measurements {
-        let (v_B, w_B) = self.predicted_velocities();
-        let st = &ChassisState {
-            v_B,
-            w_B,
-            ..self.state
-        };
+        let st = &self.current_state();
         let yaw_wrapped = match self.yaw_of {
             Some(q) if q.coords == st.q_EB.coords => self.last_yaw,
             _ => st.q_EB.euler_angles().2,

@@ -216,8 +216,9 @@ fn rough_road_trace(bench: &RingRun, h: f64) -> (Vec<String>, Vec<Vec<f64>>) {
 /// The bench's 2 ms step on the class C road against a 0.25 ms reference of the same run:
 /// RMS difference over the reference's standard deviation, per wheel. Measured (2 ms, 3 s;
 /// `docs/vehicle.md`, integration): Fz ≤ 4.4 %, Fy ≤ 6.7 %, Fx ≤ 36 %, wheel speed ≤ 14.3 %;
-/// the limits below leave a margin of 1.25–1.5 and fail at 2.5 ms (Fy 22 %, Fx 53 %,
-/// wheel speed 22 %) and at 3 ms (the light-load slip lags beyond RK4's stability).
+/// the limits below leave a margin of 1.25–1.5; this test fails at 3 ms (checked: Fz RL
+/// 6.4 %; the light-load slip lags beyond RK4's stability), and the `ring_accuracy`
+/// example's 2.5 ms figures (Fy RL 22 %, Fx FL 50 %, sampled every 7.5 ms) exceed them too.
 #[test]
 fn the_bench_step_follows_a_fine_reference_on_the_rough_road() {
     let bench = RingRun::new();

@@ -251,15 +251,35 @@ impl RigConfig {
 
     /// Every schedule of the table (those given), in the order of [`Self::frozen_at`].
     pub(crate) fn schedules(&self) -> impl Iterator<Item = &Schedule> {
+        // Every field named (no `..`): a new one does not compile until it is listed here
+        // or marked as not a schedule.
+        let RigConfig {
+            speed_kmh,
+            fz_n,
+            axle_height_m,
+            slip_angle_deg,
+            camber_deg,
+            brake_torque_nm,
+            drive_torque_nm,
+            wheel_speed_rpm,
+            spin: _,
+            surface: _,
+            drum_radius_m: _,
+            rim_inertia_kgm2: _,
+            axle_mass_kg: _,
+            axle_damping_nspm: _,
+            pressure_bar: _,
+            friction: _,
+        } = self;
         [
-            Some(&self.speed_kmh),
-            self.fz_n.as_ref(),
-            self.axle_height_m.as_ref(),
-            Some(&self.slip_angle_deg),
-            Some(&self.camber_deg),
-            Some(&self.brake_torque_nm),
-            Some(&self.drive_torque_nm),
-            self.wheel_speed_rpm.as_ref(),
+            Some(speed_kmh),
+            fz_n.as_ref(),
+            axle_height_m.as_ref(),
+            Some(slip_angle_deg),
+            Some(camber_deg),
+            Some(brake_torque_nm),
+            Some(drive_torque_nm),
+            wheel_speed_rpm.as_ref(),
         ]
         .into_iter()
         .flatten()
