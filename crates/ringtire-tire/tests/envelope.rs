@@ -388,6 +388,20 @@ fn bad_parameters_and_inputs_are_rejected_or_harmless() {
 /// vehicle step, 22 and 11 mm), backwards, standing and jumping; with the .tir's
 /// 10 × 10 cams, with 7 × 5 (an odd row count leaves a padding lane in the search's
 /// row blocks) and with 23 × 3 (rows in three chunks of 5, 5 and 2 blocks).
+/// A road with holes: NaN on stripes across it (30 % of its length) and, beyond x = 1.5 m,
+/// on the rows left of y = 0.65 m, else the road it wraps.
+struct Holes<'a>(&'a dyn Road);
+
+impl Road for Holes<'_> {
+    fn height(&self, x: f64, y: f64) -> f64 {
+        if (7.0 * x).sin() > 0.6 || (y > 0.65 && x > 1.5) {
+            f64::NAN
+        } else {
+            self.0.height(x, y)
+        }
+    }
+}
+
 #[test]
 fn cam_heights_equal_the_brute_force_maximum() {
     use ringtire_road::iso8608::Iso8608;
@@ -402,7 +416,13 @@ fn cam_heights_equal_the_brute_force_maximum() {
     let both = Layers {
         layers: vec![AnyRoad::Profile(rough.clone()), AnyRoad::Obstacle(oblique)],
     };
-    let roads: [(&str, &dyn Road); 3] = [("rough", &rough), ("cleat", &oblique), ("both", &both)];
+    let holes = Holes(&rough);
+    let roads: [(&str, &dyn Road); 4] = [
+        ("rough", &rough),
+        ("cleat", &oblique),
+        ("both", &both),
+        ("holes", &holes),
+    ];
     let h = p.road_increment / 4.0;
     let w = (contour_reach(p.max_step, p.a_e, p.b_e, p.c_e) / h).floor() as i64;
     let contour: Vec<f64> = (0..=w)
@@ -425,11 +445,15 @@ fn cam_heights_equal_the_brute_force_maximum() {
     {
         let (nw, nl) = (p.n_width, p.n_length);
         let mut env = Enveloper::new(p, B).unwrap();
+        // a road's NaN is level ground at z = 0 (the enveloper's rule)
+        let sample = |i: i64, y: f64| {
+            let z = road.height(i as f64 * p.road_increment, y0 + y);
+            if z.is_finite() { z } else { 0.0 }
+        };
         let fine = |f: i64, y: f64| {
             let i = f.div_euclid(4);
             let t = f.rem_euclid(4) as f64 / 4.0;
-            let z0 = road.height(i as f64 * p.road_increment, y0 + y);
-            let z1 = road.height((i + 1) as f64 * p.road_increment, y0 + y);
+            let (z0, z1) = (sample(i, y), sample(i + 1, y));
             z0 + t * (z1 - z0)
         };
         let node = |n: i64, y: f64| {

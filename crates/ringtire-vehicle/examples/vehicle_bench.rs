@@ -58,6 +58,14 @@ fn main() {
             } else {
                 steps
             };
+            // the traces are sampled every 10 ms: each step must divide it
+            if let Some(ms) = steps.iter().find(|&&ms| {
+                let k = (10.0 / ms).round();
+                !(k >= 1.0 && (k * ms - 10.0).abs() < 1e-9)
+            }) {
+                eprintln!("mf-accuracy: step {ms} ms does not divide the 10 ms trace period");
+                std::process::exit(2);
+            }
             let bench = MfRun::new();
             let reference = bench.trace(REFERENCE_STEP_S);
             let errors: Vec<_> = steps
