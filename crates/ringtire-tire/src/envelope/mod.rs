@@ -660,7 +660,10 @@ type Scan = fn(&Window<Block>, &[f64], i64, usize, &[Block], &mut [Block]);
 /// All rows of the chunk at once, outward from the node, until the contour alone rules
 /// out every row's remaining points: with each row's samples ≤ its slack, no offset with
 /// contour ≥ slack − best can win. A row whose own scan could have stopped earlier sees
-/// more candidates of the definition, so every maximum is exact. Padding lanes (samples
+/// more candidates of the definition, so every maximum is exact up to the rounding of
+/// slack − best in that test: where the contour is much larger than best, a candidate
+/// within an ulp of best can be cut off (≤ 1 ulp of the cam height; comparing
+/// slack − contour ≤ best per block would close it). Padding lanes (samples
 /// 0, slack 0) have slack − best = 0: since the contour is ≥ 0 and every real row's
 /// slack − best is ≥ 0, they never change the stopping test.
 #[inline]
@@ -699,7 +702,9 @@ fn scan<const NB: usize>(
 }
 
 /// Lanewise `if x > y { x } else { y }` (x86 MAXPD: the second operand when equal or
-/// unordered; the samples are finite).
+/// unordered; the samples are finite). On other targets `wide`'s fallback may return the
+/// other operand of an equal pair, which can only flip the sign of a zero: the
+/// bit-identity of the traces (`docs/performance.md`) was checked on x86_64.
 #[inline]
 fn greater(x: Block, y: Block) -> Block {
     x.fast_max(y)
