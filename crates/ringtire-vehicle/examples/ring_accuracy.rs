@@ -7,7 +7,7 @@
 //!
 //! Usage: `ring_accuracy [duration_s] [reference_ms] step_ms...` (default 3 s, 0.25 ms
 //! against 2 and 3 ms).
-use ringtire_vehicle::bench::RingRun;
+use ringtire_vehicle::bench::{RingRun, column_error};
 
 /// Shortest sampling period of the comparison [µs].
 const MIN_SAMPLE_US: u64 = 6000;
@@ -42,27 +42,6 @@ const CHANNELS: [&str; 10] = [
     "ay",
 ];
 
-/// The channels of a run at step `h` [s] over `duration` [s], one row per sample.
-fn trace(bench: &RingRun, h: f64, duration: f64, sample: f64) -> (Vec<String>, Vec<Vec<f64>>) {
-    let every = (sample / h).round() as usize;
-    let mut names = Vec::new();
-    let mut rows = Vec::new();
-    let mut k = 0usize;
-    let mut buf = Vec::new();
-    bench.run_with_step(h, duration, |v| {
-        if names.is_empty() {
-            names = v.channels().into_iter().map(|c| c.name).collect();
-        }
-        if k.is_multiple_of(every) {
-            buf.resize(names.len(), 0.0);
-            v.sample(&mut buf);
-            rows.push(buf.clone());
-        }
-        k += 1;
-    });
-    (names, rows)
-}
-
 fn main() {
     let args: Vec<f64> = std::env::args()
         .skip(1)
@@ -77,10 +56,10 @@ fn main() {
     };
     let sample = sample_period(&[&steps[..], &[reference_ms]].concat());
     let bench = RingRun::new();
-    let (names, reference) = trace(&bench, reference_ms * 1e-3, duration, sample);
+    let (names, reference) = bench.trace(reference_ms * 1e-3, duration, sample);
     let runs: Vec<Vec<Vec<f64>>> = steps
         .iter()
-        .map(|ms| trace(&bench, ms * 1e-3, duration, sample).1)
+        .map(|ms| bench.trace(ms * 1e-3, duration, sample).1)
         .collect();
     println!("sampled every {:.1} ms", sample * 1e3);
     print!("| channel | σ |");
@@ -95,18 +74,11 @@ fn main() {
         {
             continue;
         }
-        let n = reference.len();
-        let mean = reference.iter().map(|r| r[j]).sum::<f64>() / n as f64;
-        let var = reference.iter().map(|r| (r[j] - mean).powi(2)).sum::<f64>() / n as f64;
-        let sigma = var.sqrt();
+        let sigma = column_error(&reference, &reference, j).1;
         print!("| {name} | {sigma:.4e} |");
         for run in &runs {
-            let m = run.len().min(n);
-            let err = (0..m)
-                .map(|k| (run[k][j] - reference[k][j]).powi(2))
-                .sum::<f64>()
-                / m as f64;
-            print!(" {:.2} % |", 100.0 * err.sqrt() / sigma);
+            let (err, sigma, _) = column_error(run, &reference, j);
+            print!(" {:.2} % |", 100.0 * err / sigma);
         }
         println!();
     }

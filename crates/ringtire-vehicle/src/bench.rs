@@ -183,27 +183,33 @@ pub struct ChannelError {
 
 /// Per-channel RMS error of `run` against `reference` (both from [`MfRun::trace`]).
 pub fn step_error(run: &Trace, reference: &Trace) -> Vec<ChannelError> {
-    let n = run.rows.len().min(reference.rows.len()) as f64;
     ACCURACY_CHANNELS
         .iter()
         .enumerate()
-        .map(|(k, &name)| {
-            let pairs = || {
-                run.rows
-                    .iter()
-                    .zip(&reference.rows)
-                    .map(|(a, r)| (a[k], r[k]))
-            };
-            let mean = pairs().map(|(_, r)| r).sum::<f64>() / n;
-            let sq = |f: &dyn Fn((f64, f64)) -> f64| (pairs().map(f).sum::<f64>() / n).sqrt();
+        .map(|(j, &name)| {
+            let (rms_error, sigma, rms) = column_error(&run.rows, &reference.rows, j);
             ChannelError {
                 name,
-                rms_error: sq(&|(a, r)| (a - r).powi(2)),
-                sigma: sq(&|(_, r)| (r - mean).powi(2)),
-                rms: sq(&|(_, r)| r * r),
+                rms_error,
+                sigma,
+                rms,
             }
         })
         .collect()
+}
+
+/// Column `j` of `run` against that of `reference`, over the rows both have: the RMS of
+/// their difference, the reference's standard deviation about its mean and its RMS.
+pub fn column_error(run: &[Vec<f64>], reference: &[Vec<f64>], j: usize) -> (f64, f64, f64) {
+    let n = run.len().min(reference.len());
+    let pairs = || run.iter().zip(reference).take(n).map(|(a, r)| (a[j], r[j]));
+    let mean = pairs().map(|(_, r)| r).sum::<f64>() / n as f64;
+    let rms = |f: &dyn Fn((f64, f64)) -> f64| (pairs().map(f).sum::<f64>() / n as f64).sqrt();
+    (
+        rms(&|(a, r)| (a - r).powi(2)),
+        rms(&|(_, r)| (r - mean).powi(2)),
+        rms(&|(_, r)| r * r),
+    )
 }
 
 impl Default for MfRun {
@@ -291,6 +297,25 @@ impl RingRun {
             each(&v);
         }
         v.time()
+    }
+
+    /// Every recorded channel of a `duration` [s] run at step `h` [s], sampled every
+    /// `period` [s] (a whole number of steps): the channel names and one row per sample.
+    pub fn trace(&self, h: f64, duration: f64, period: f64) -> (Vec<String>, Vec<Vec<f64>>) {
+        let every = (period / h).round() as usize;
+        let (mut names, mut rows, mut k) = (Vec::new(), Vec::new(), 0_usize);
+        self.run_with_step(h, duration, |v| {
+            if names.is_empty() {
+                names = v.channels().into_iter().map(|c| c.name).collect();
+            }
+            if k.is_multiple_of(every) {
+                let mut row = vec![0.0; names.len()];
+                v.sample(&mut row);
+                rows.push(row);
+            }
+            k += 1;
+        });
+        (names, rows)
     }
 }
 

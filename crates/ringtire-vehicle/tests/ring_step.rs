@@ -8,7 +8,7 @@ mod common;
 use common::{channel, default_file, flat};
 use ringtire_tire::envelope::{EnvelopeParams, RoadContact};
 use ringtire_tire::{RigidRing, RingOverrides};
-use ringtire_vehicle::bench::RingRun;
+use ringtire_vehicle::bench::{RingRun, column_error};
 use ringtire_vehicle::{Controls, InitialConditions, Vehicle};
 
 /// The vehicle step for rigid-ring tires [s] (`docs/vehicle.md`, integration).
@@ -193,25 +193,8 @@ fn a_rough_road_run_with_enveloping_stays_finite() {
     assert!((speed - 80.0 / 3.6).abs() < 3.0, "speed {speed}");
 }
 
-/// Channels of the `vehicle_ring_rtf` run (class C road, 80 km/h, light steer and
-/// throttle) over 3 s at step `h`, sampled every 6 ms: the run's channel names and one row
-/// per sample.
-fn rough_road_trace(bench: &RingRun, h: f64) -> (Vec<String>, Vec<Vec<f64>>) {
-    let every = (6e-3 / h).round() as usize;
-    let (mut names, mut rows, mut k) = (Vec::new(), Vec::new(), 0usize);
-    bench.run_with_step(h, 3.0, |v| {
-        if names.is_empty() {
-            names = v.channels().into_iter().map(|c| c.name).collect();
-        }
-        if k.is_multiple_of(every) {
-            let mut row = vec![0.0; names.len()];
-            v.sample(&mut row);
-            rows.push(row);
-        }
-        k += 1;
-    });
-    (names, rows)
-}
+/// Sampling period of the rough-road comparison [s] (a whole number of both steps).
+const TRACE_PERIOD_S: f64 = 6e-3;
 
 /// The bench's 2 ms step on the class C road against a 0.25 ms reference of the same run:
 /// RMS difference over the reference's standard deviation, per wheel. Measured (2 ms, 3 s;
@@ -222,8 +205,8 @@ fn rough_road_trace(bench: &RingRun, h: f64) -> (Vec<String>, Vec<Vec<f64>>) {
 #[test]
 fn the_bench_step_follows_a_fine_reference_on_the_rough_road() {
     let bench = RingRun::new();
-    let (names, reference) = rough_road_trace(&bench, 2.5e-4);
-    let (_, coarse) = rough_road_trace(&bench, STEP_S);
+    let (names, reference) = bench.trace(2.5e-4, 3.0, TRACE_PERIOD_S);
+    let (_, coarse) = bench.trace(STEP_S, 3.0, TRACE_PERIOD_S);
     assert_eq!(coarse.len(), reference.len());
     let limits = [
         ("fz", 0.06),
@@ -235,12 +218,7 @@ fn the_bench_step_follows_a_fine_reference_on_the_rough_road() {
         for wheel in ringtire_vehicle::WHEELS {
             let name = format!("{quantity}_{wheel}");
             let j = names.iter().position(|n| *n == name).expect("channel");
-            let r: Vec<f64> = reference.iter().map(|row| row[j]).collect();
-            let c: Vec<f64> = coarse.iter().map(|row| row[j]).collect();
-            let n = r.len() as f64;
-            let mean = r.iter().sum::<f64>() / n;
-            let sigma = (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
-            let rms = (c.iter().zip(&r).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / n).sqrt();
+            let (rms, sigma, _) = column_error(&coarse, &reference, j);
             eprintln!("{name}: {:.2} % of sigma", 100.0 * rms / sigma);
             assert!(
                 rms < limit * sigma,
