@@ -119,52 +119,61 @@ impl Aligning {
     }
 }
 
-/// Residual moment Mzr at the slip angle of `ka` and its equivalent αr,eq [P2012 (4.E75)].
-pub(crate) fn residual(
-    c: &Coefficients,
-    ka: &Common,
-    z: &Zeta,
-    m: &MzInputs,
-    alpha_r_eq: f64,
-) -> f64 {
-    let (a, s) = (&c.aligning, &c.scaling);
-    let R0 = c.dimension.unloaded_radius;
-    let (dfz, dpi, gs) = (ka.dfz, ka.dpi, ka.gamma_s);
-    let (zeta0, zeta7, zeta8_m1) = if z.on {
-        turn_slip_moment(c, ka, z, m)
-    } else {
-        (1.0, Zeta7::Real(1.0), 0.0)
-    };
-    let Dr = m.fz_m
-        * R0
-        * ((a.qdz6 + a.qdz7 * dfz) * s.lres * z.z2
-            + ((a.qdz8 + a.qdz9 * dfz) * (1.0 + a.ppz2 * dpi)
-                + (a.qdz10 + a.qdz11 * dfz) * gs.abs())
-                * gs
-                * s.lkzc
-                * zeta0)
-        * ka.f.lmuy_s
-        * sign(ka.vx)
-        * if ka.alpha_star {
-            ka.alpha_s.cos()
+/// The residual moment's factors that do not depend on the slip angle [P2012 (4.E45),
+/// (4.E47)]: Dr without its cos α factor, Br, Cr = ζ7 and ζ8 − 1.
+pub(crate) struct Residual {
+    Dr_a: f64,
+    Br: f64,
+    zeta7: Zeta7,
+    zeta8_m1: f64,
+}
+
+impl Residual {
+    pub fn new(c: &Coefficients, k: &Common, z: &Zeta, m: &MzInputs) -> Self {
+        let (a, s) = (&c.aligning, &c.scaling);
+        let R0 = c.dimension.unloaded_radius;
+        let (dfz, dpi, gs) = (k.dfz, k.dpi, k.gamma_s);
+        let (zeta0, zeta7, zeta8_m1) = if z.on {
+            turn_slip_moment(c, k, z, m)
         } else {
-            ka.cos_alpha
+            (1.0, Zeta7::Real(1.0), 0.0)
+        };
+        let Dr_a = m.fz_m
+            * R0
+            * ((a.qdz6 + a.qdz7 * dfz) * s.lres * z.z2
+                + ((a.qdz8 + a.qdz9 * dfz) * (1.0 + a.ppz2 * dpi)
+                    + (a.qdz10 + a.qdz11 * dfz) * gs.abs())
+                    * gs
+                    * s.lkzc
+                    * zeta0)
+            * k.f.lmuy_s
+            * sign(k.vx); // (4.E47) without cos α
+        let Br = (a.qbz9 * k.f.lky_lmuy + a.qbz10 * m.fy.By * m.fy.Cy) * z.z6; // (4.E45)
+        Residual {
+            Dr_a,
+            Br,
+            zeta7,
+            zeta8_m1,
         }
-        + zeta8_m1; // (4.E47)
-    let Br = (a.qbz9 * ka.f.lky_lmuy + a.qbz10 * m.fy.By * m.fy.Cy) * z.z6; // (4.E45)
-    let x = Br * alpha_r_eq;
-    let mzr = Dr
-        * match zeta7 {
-            Zeta7::Real(cr) => {
-                if cr == 1.0 {
-                    1.0 / (1.0 + x * x).sqrt()
-                } else {
-                    (cr * x.atan()).cos()
+    }
+
+    /// Residual moment Mzr at the slip angle of `ka` and its equivalent αr,eq [P2012 (4.E75)].
+    pub fn at(&self, ka: &Common, alpha_r_eq: f64) -> f64 {
+        let Dr = self.Dr_a * ka.cos_alpha_s + self.zeta8_m1; // (4.E47)
+        let x = self.Br * alpha_r_eq;
+        let mzr = Dr
+            * match self.zeta7 {
+                Zeta7::Real(cr) => {
+                    if cr == 1.0 {
+                        1.0 / (1.0 + x * x).sqrt()
+                    } else {
+                        (cr * x.atan()).cos()
+                    }
                 }
-            }
-            Zeta7::Imaginary(ci) => (ci * x.atan()).cosh(),
-        }; // (4.E75)
-    if ka.low_speed { mzr * ka.smooth } else { mzr }
+                Zeta7::Imaginary(ci) => (ci * x.atan()).cosh(),
+            }; // (4.E75)
+        if ka.low_speed { mzr * ka.smooth } else { mzr }
+    }
 }
 
 /// Mz [P2012 (4.E71)] from the trail `t` and residual moment `mzr`.

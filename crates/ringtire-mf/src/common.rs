@@ -130,8 +130,8 @@ pub(crate) struct Common<'a> {
     pub gamma_s: f64,
     /// cos α' = Vcx/Vc' [P2012 (4.E6)].
     pub cos_alpha_p: f64,
-    /// cos α (limited α).
-    pub cos_alpha: f64,
+    /// cos α* (limited α) of the residual moment's Dr [P2012 (4.E47)].
+    pub cos_alpha_s: f64,
     /// Low-speed smooth factor.
     pub smooth: f64,
     pub low_speed: bool,
@@ -161,7 +161,7 @@ impl<'a> Common<'a> {
             alpha_s: 0.0,
             gamma_s,
             cos_alpha_p: 0.0,
-            cos_alpha: 1.0,
+            cos_alpha_s: 1.0,
             smooth: s.smooth,
             low_speed: s.flags.contains(crate::conditions::LimitFlags::LOW_SPEED),
             alpha_star,
@@ -170,20 +170,21 @@ impl<'a> Common<'a> {
         .at_alpha(s.alpha)
     }
 
-    /// The same quantities at another (limited) slip angle `alpha` [rad]: α*, cos α, cos α'.
+    /// The same quantities at another (limited) slip angle `alpha` [rad]: α*, cos α*, cos α'.
     pub fn at_alpha(self, alpha: f64) -> Self {
-        let alpha_s = if self.alpha_star {
-            alpha.tan() * sign(self.vx) // (4.E3)
-        } else {
-            alpha
-        };
         // Vc = |Vx|·sqrt(1 + tan²α) = |Vx|/|cos α| with Vsy = tan α·|Vx| [P2012 (2.12)].
         let cos_alpha = alpha.cos();
+        let (alpha_s, cos_alpha_s) = if self.alpha_star {
+            let alpha_s = alpha.tan() * sign(self.vx); // (4.E3)
+            (alpha_s, alpha_s.cos())
+        } else {
+            (alpha, cos_alpha)
+        };
         let vc = self.vx.abs() / cos_alpha.abs();
         let vc_p = vc + EPS * sign_nz(vc); // (4.E6a)
         Common {
             alpha_s,
-            cos_alpha,
+            cos_alpha_s,
             cos_alpha_p: self.vx / vc_p, // (4.E6)
             ..self
         }

@@ -323,8 +323,7 @@ impl MagicFormula {
         let version = self.params.version;
         let o = self.options;
         let k = Common::new(c, &self.scaled, s, o.alpha_star, o.limits);
-        // A second trail at α itself is the first one.
-        let kt = alpha_trail.filter(|&a| a != s.alpha).map(|a| k.at_alpha(a));
+        let kt = alpha_trail.map(|a| k.at_alpha(a));
         let z = if o.turn_slip {
             turn_slip::zeta(c, s, &k, omega)
         } else {
@@ -409,10 +408,11 @@ impl MagicFormula {
             SVyk,
         };
         let t = al.trail(c, &k, v[7]);
-        let mzr = aligning::residual(c, &k, &z, &m, alpha_r_eq);
+        let residual = aligning::Residual::new(c, &k, &z, &m);
+        let mzr = residual.at(&k, alpha_r_eq);
         let trail = second.map_or(Trail { t, mzr }, |(kt, eq, y)| Trail {
             t: al.trail(c, &kt, y),
-            mzr: aligning::residual(c, &kt, &z, &m, eq),
+            mzr: residual.at(&kt, eq),
         });
         let muy = if o.limits { fy0.muy.abs() } else { fy0.muy };
         let forces = MfForces {
