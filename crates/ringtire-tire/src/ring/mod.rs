@@ -88,6 +88,7 @@ pub(crate) struct LaggedForces {
 /// pneumatic trail and the rolling resistance, is scaled by s = clamp(Vx/VXLOW, −1, 1):
 /// the trail moment −t·Fy and My reverse with the travel and vanish at rest.
 #[allow(clippy::too_many_arguments)]
+#[inline]
 pub(crate) fn lagged_forces(
     mf: &MagicFormula,
     lim: &SlipLimits,
@@ -350,6 +351,7 @@ impl Tire for RigidRing {
         }
     }
 
+    #[inline(always)]
     fn evaluate(&self, s: &RingState, input: &TireInput) -> (RingState, TireOutput) {
         let p = &self.params;
         let r = input.r_EC;
@@ -411,7 +413,8 @@ impl Tire for RigidRing {
         } else {
             (0.0, 0.0)
         };
-        let re = self.mf.effective_rolling_radius(fz, omega_b, pressure);
+        // R_Ω of the ring's characteristic is the MF's [B2010 (1)].
+        let re = self.mf.effective_rolling_radius_from(fz, r_free, pressure);
         let sigma_c = p
             .contact_relaxation_length
             .unwrap_or(a)
