@@ -254,14 +254,14 @@ struct HeldTravel {
 /// anti-phase mode against the belt (≈ 90 Hz) is unstable with a 2 ms explicit coupling.
 struct WheelSystem<'a, T: Tire> {
     tire: &'a T,
-    held: HeldWheel,
+    held: &'a HeldWheel,
     inertia: f64,
     locked: bool,
     axle: &'a AxleParams,
     spring_preload: f64,
     left: bool,
     /// The road plane over the step, which starts at `t0` [s].
-    path: PlanePath,
+    path: &'a PlanePath,
     t0: f64,
     /// Stage counter and RK4-weighted sums of the hub force, moment (E), the tire's spin
     /// torque and the suspension's travel force over the stages of one step.
@@ -276,18 +276,19 @@ enum Hub<'a> {
     /// Evaluate the tires at the current state.
     Evaluate,
     /// Only set up the wheels' held inputs (the tires are evaluated in `advance_wheel`);
-    /// the chassis is not solved, the evaluation's accelerations are left at zero.
-    Deferred,
+    /// the chassis is not solved, the evaluation's accelerations are left at zero. With
+    /// the corner kinematics at the state's travels when the caller has them.
+    Deferred(Option<&'a Kinematics>),
     /// The wheels' mean wrenches over the step (outputs from the last sample).
     Mean(&'a [HubWrench; 4]),
 }
 
+/// The corner kinematics of the four wheels at their travels.
+type Kinematics = [crate::suspension::CornerKinematics; 4];
+
 /// The corner kinematics at the travels and the wheel angles (steer, camber rotation,
 /// rack travel, steer rates) of one chassis state.
-type SetUp = (
-    [crate::suspension::CornerKinematics; 4],
-    ([f64; 4], [f64; 4], f64, [f64; 2]),
-);
+type SetUp = (Kinematics, ([f64; 4], [f64; 4], f64, [f64; 2]));
 
 /// RK4 stage weights (Hairer, Nørsett & Wanner 1993, Table II.1.2).
 const RK4_WEIGHTS: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
@@ -703,12 +704,14 @@ impl<T: Tire> Vehicle<T> {
         let (kins, angles) = match (hub, self.set_up.take()) {
             (Hub::Mean(_), Some(set_up)) => set_up,
             _ => {
-                let kins: [crate::suspension::CornerKinematics; 4] =
-                    std::array::from_fn(|i| self.kin(i, st.travel[i]));
+                let kins = match hub {
+                    Hub::Deferred(Some(kins)) => *kins,
+                    _ => self.corner_kinematics(&st),
+                };
                 (kins, self.wheel_angles_with(&st, &kins))
             }
         };
-        if matches!(hub, Hub::Deferred) {
+        if matches!(hub, Hub::Deferred(_)) {
             self.set_up = Some((kins, angles));
         }
         let (steer, camber, rack, steer_rate) = angles;
@@ -779,7 +782,7 @@ impl<T: Tire> Vehicle<T> {
             };
             let out = match hub {
                 Hub::Evaluate => self.tire.evaluate(&self.tire_state[i], &input).1,
-                Hub::Deferred => TireOutput::default(),
+                Hub::Deferred(_) => TireOutput::default(),
                 Hub::Mean(_) => self.sample.tire[i],
             };
             let spin_axis = input.r_EC * Vec3::y();
@@ -899,7 +902,7 @@ impl<T: Tire> Vehicle<T> {
                 };
             }
         }
-        if matches!(hub, Hub::Deferred) {
+        if matches!(hub, Hub::Deferred(_)) {
             // Only the set-up: the chassis is solved with the wheels' mean wrenches.
             return ev;
         }
@@ -962,16 +965,16 @@ impl<T: Tire> Vehicle<T> {
         self.set_controls(h, controls)?;
         let k = self.substeps(h);
         if k == 1 {
-            return self.advance(h, &paths);
+            return self.advance(h, &paths, None);
         }
         // Equal sub-steps, the controls held; the sample stays the first one's (the
         // start of the step).
         let t_end = self.time + h;
         let h_sub = h / k as f64;
-        self.advance(h_sub, &paths)?;
+        self.advance(h_sub, &paths, None)?;
         let first = (self.sample, self.sample_state, self.sample_time);
         for _ in 1..k {
-            self.advance(h_sub, &paths)?;
+            self.advance(h_sub, &paths, None)?;
         }
         (self.sample, self.sample_state, self.sample_time) = first;
         self.time = t_end;
@@ -1035,7 +1038,9 @@ impl<T: Tire> Vehicle<T> {
             self.update_planes(road, contacts, &mut planes);
             return self.step(h, controls, &planes);
         }
-        let now = self.tire_inputs(&[EffectivePlane::level(0.0); 4]);
+        let st = &self.current_state();
+        let kins = self.corner_kinematics(st);
+        let now = self.tire_inputs_of(st, &kins, &[EffectivePlane::level(0.0); 4]);
         let carried = self.carried_planes.take();
         let paths: [PlanePath; 4] = std::array::from_fn(|i| {
             let pose = |tau: f64| WheelPose {
@@ -1057,20 +1062,22 @@ impl<T: Tire> Vehicle<T> {
                 start,
             )
         });
-        self.step_along(h, controls, &paths)?;
+        self.step_along(h, controls, &paths, &kins)?;
         self.carried_planes = Some(paths.map(|p| *p.end()));
         Ok(())
     }
 
-    /// [`Self::step`] with each wheel's plane over the step from `paths`.
+    /// [`Self::step`] with each wheel's plane over the step from `paths`, `kins` the
+    /// corner kinematics at the state's travels.
     fn step_along(
         &mut self,
         h: f64,
         controls: &Controls,
         paths: &[PlanePath; 4],
+        kins: &Kinematics,
     ) -> Result<(), VehicleError> {
         self.set_controls(h, controls)?;
-        self.advance(h, paths)
+        self.advance(h, paths, Some(kins))
     }
 
     /// Take `controls` for a step of `h` [s] (the steering rate over the step).
@@ -1098,8 +1105,14 @@ impl<T: Tire> Vehicle<T> {
         Ok(())
     }
 
-    /// Advance by `h` [s] under the controls taken, each wheel's plane from `paths`.
-    fn advance(&mut self, h: f64, paths: &[PlanePath; 4]) -> Result<(), VehicleError> {
+    /// Advance by `h` [s] under the controls taken, each wheel's plane from `paths` (`kins`:
+    /// the corner kinematics at the state's travels, if the caller has them).
+    fn advance(
+        &mut self,
+        h: f64,
+        paths: &[PlanePath; 4],
+        kins: Option<&Kinematics>,
+    ) -> Result<(), VehicleError> {
         let planes = &paths.map(|p| *p.start());
         let controls = self.controls;
         let n = <T::State as OdeState>::LEN;
@@ -1107,7 +1120,12 @@ impl<T: Tire> Vehicle<T> {
         if n == 0 {
             (self.state.v_B, self.state.w_B) = self.predicted_velocities();
         }
-        let mut ev = self.evaluate(planes, h, if n > 0 { Hub::Deferred } else { Hub::Evaluate });
+        let hub = if n > 0 {
+            Hub::Deferred(kins)
+        } else {
+            Hub::Evaluate
+        };
+        let mut ev = self.evaluate(planes, h, hub);
         self.sample = ev;
         self.sample_state = self.state;
         self.sample_time = self.time;
@@ -1256,13 +1274,13 @@ impl<T: Tire> Vehicle<T> {
         let n = <T::State as OdeState>::LEN;
         let mut wheel = WheelSystem {
             tire: &self.tire,
-            held: self.held[i],
+            held: &self.held[i],
             inertia: self.corners[i].spin_inertia,
             locked: self.locked[i],
             axle: self.params.axle(i),
             spring_preload: self.corners[i].spring_preload,
             left: VehicleParams::side(i) > 0.0,
-            path: *path,
+            path,
             t0: self.time,
             stage: Cell::new(0),
             mean: Cell::new((Vec3::zeros(), Vec3::zeros(), 0.0, 0.0)),
@@ -1365,8 +1383,22 @@ impl<T: Tire> Vehicle<T> {
     /// The tire inputs of the current state on `planes` (FL, FR, RL, RR).
     pub fn tire_inputs(&self, planes: &[EffectivePlane; 4]) -> [TireInput; 4] {
         let st = &self.current_state();
-        let kins = std::array::from_fn(|i| self.kin(i, st.travel[i]));
-        let (steer, camber, _, _) = self.wheel_angles_with(st, &kins);
+        self.tire_inputs_of(st, &self.corner_kinematics(st), planes)
+    }
+
+    /// The corner kinematics at the travels of `st`.
+    fn corner_kinematics(&self, st: &ChassisState) -> Kinematics {
+        std::array::from_fn(|i| self.kin(i, st.travel[i]))
+    }
+
+    /// The tire inputs of `st` with its corner kinematics `kins` on `planes`.
+    fn tire_inputs_of(
+        &self,
+        st: &ChassisState,
+        kins: &Kinematics,
+        planes: &[EffectivePlane; 4],
+    ) -> [TireInput; 4] {
+        let (steer, camber, _, _) = self.wheel_angles_with(st, kins);
         let r_EB = st.q_EB.to_rotation_matrix();
         std::array::from_fn(|i| {
             self.tire_input_with(
