@@ -31,7 +31,10 @@
 //! y-moment (all that seed Eq. 1 needs). Nothing allocates. The samples and fine points
 //! of one index are stored as blocks of [`LANES`] rows (one SIMD vector each, the last
 //! block padded with zeros), so the search and the interpolation treat a block of rows
-//! per operation.
+//! per operation; the fine points of each chunk of up to [`CHUNK`] blocks have their own
+//! window. The sample and fine windows are mirrored (`window.rs`), so a node's reach is
+//! one contiguous run of slots that the search walks outward from the node, and a row's
+//! samples over the reach one strided run.
 
 #![allow(non_snake_case)] // frame-subscript names (p_EC_E), as in tire.rs
 
@@ -141,8 +144,8 @@ pub struct Enveloper {
     /// Per sample index: the common value of its rows if every row's sample is the same,
     /// else NaN.
     sample_level: Window,
-    /// The samples linearly interpolated to the fine grid, in row blocks (padding 0).
-    fine: Window<Block>,
+    /// The rows in chunks of up to [`CHUNK`] blocks, each with its fine points and search.
+    chunks: Vec<RowChunk>,
     /// Per node: the cam height of every row, their sum and their y-moment.
     nodes: Window,
     /// Scratch for batch road sampling.
@@ -159,8 +162,6 @@ pub struct Enveloper {
     padding: Vec<Block>,
     /// Scratch: the search's running maxima per row block.
     best: Vec<Block>,
-    /// The search over the row blocks: the first block of each chunk and its scan.
-    scans: Vec<(usize, Scan)>,
     /// Path state.
     travel: f64,
     ground: Option<(f64, f64)>,
@@ -193,7 +194,7 @@ impl Enveloper {
         let sample_span = fine_span / FINE_PER_SAMPLE + 4;
         let nw = params.n_width;
         let blocks = nw.div_ceil(LANES);
-        let samples = Window::new(sample_span, blocks);
+        let samples = Window::mirrored(sample_span, blocks);
         let batch = samples.capacity() * nw;
         let mut env = Self {
             params,
@@ -207,7 +208,10 @@ impl Enveloper {
             parabola_weights: parabola_weights(params.n_length),
             sample_level: Window::new(samples.capacity(), 1),
             samples,
-            fine: Window::new(fine_span, blocks),
+            chunks: (0..blocks)
+                .step_by(CHUNK)
+                .map(|first| RowChunk::new(first..blocks.min(first + CHUNK), fine_span))
+                .collect(),
             nodes: Window::new(node_span, nw + 2),
             xy: vec![(0.0, 0.0); batch],
             z: vec![0.0; batch],
@@ -221,19 +225,6 @@ impl Enveloper {
                 })
                 .collect(),
             best: vec![Block::ZERO; blocks],
-            scans: (0..blocks)
-                .step_by(CHUNK)
-                .map(|first| {
-                    let scan: Scan = match (blocks - first).min(CHUNK) {
-                        1 => scan::<1>,
-                        2 => scan::<2>,
-                        3 => scan::<3>,
-                        4 => scan::<4>,
-                        _ => scan::<CHUNK>,
-                    };
-                    (first, scan)
-                })
-                .collect(),
             travel: 0.0,
             ground: None,
             heading: (1.0, 0.0),
@@ -360,7 +351,9 @@ impl Enveloper {
                 self.travel = ground.0 * heading.0 + ground.1 * heading.1;
                 self.samples.clear();
                 self.sample_level.clear();
-                self.fine.clear();
+                for chunk in &mut self.chunks {
+                    chunk.fine.clear();
+                }
                 self.nodes.clear();
                 self.reach_range = None;
             }
@@ -385,14 +378,23 @@ impl Enveloper {
         for range in self.samples.cover(s_lo..s_hi) {
             self.sample_road(road, range);
         }
-        for range in self.fine.cover(f_lo..f_hi) {
-            for f in range {
-                let i = f.div_euclid(m);
-                let t = Block::splat(f.rem_euclid(m) as f64 / m as f64);
-                let (z0, z1) = (self.samples.slot(i), self.samples.slot(i + 1));
-                let fine = self.fine.slot_mut(f);
-                for ((z, &a), &b) in fine.iter_mut().zip(z0).zip(z1) {
-                    *z = a + t * (b - a);
+        let blocks = self.best.len();
+        for chunk in &mut self.chunks {
+            for range in chunk.fine.cover(f_lo..f_hi) {
+                if range.is_empty() {
+                    continue;
+                }
+                // fine point f between samples i = ⌊f/m⌋ and i + 1, sample pair by sample pair
+                let (i_lo, i_hi) = (range.start.div_euclid(m), (range.end - 1).div_euclid(m));
+                let pairs = self.samples.run(i_lo..i_hi + 2).windows(2 * blocks);
+                for (i, pair) in (i_lo..=i_hi).zip(pairs.step_by(blocks)) {
+                    let (z0, z1) = pair.split_at(blocks);
+                    let (z0, z1) = (&z0[chunk.blocks.clone()], &z1[chunk.blocks.clone()]);
+                    for f in range.start.max(i * m)..range.end.min((i + 1) * m) {
+                        let t = Block::splat(f.rem_euclid(m) as f64 / m as f64);
+                        let fine = z0.iter().zip(z1).map(|(&a, &b)| a + t * (b - a));
+                        chunk.fine.set(f, fine);
+                    }
                 }
             }
         }
@@ -434,10 +436,11 @@ impl Enveloper {
                         *z = 0.0;
                     }
                 }
-                for (block, rows) in self.samples.slot_mut(i).iter_mut().zip(zq.chunks(LANES)) {
-                    // padding lanes 0
-                    *block = Block::new(std::array::from_fn(|l| rows.get(l).map_or(0.0, |&z| z)));
-                }
+                // padding lanes 0
+                let blocks = zq.chunks(LANES).map(|rows| {
+                    Block::new(std::array::from_fn(|l| rows.get(l).map_or(0.0, |&z| z)))
+                });
+                self.samples.set(i, blocks);
                 let first = zq[0];
                 self.sample_level.slot_mut(i)[0] = if zq[1..].iter().all(|&z| z == first) {
                     first
@@ -474,11 +477,14 @@ impl Enveloper {
         }
         // The rows in chunks of up to CHUNK blocks (all 10 rows of the .tir's grid in one),
         // each scanned by `scan` with a block count known at compile time.
-        let blocks = self.best.len();
-        for &(first, scan) in &self.scans {
-            let chunk = first..(first + CHUNK).min(blocks);
-            let (slack, best) = (&self.row_max[chunk.clone()], &mut self.best[chunk]);
-            scan(&self.fine, &self.contour, n, first, slack, best);
+        for chunk in &self.chunks {
+            let blocks = chunk.blocks.clone();
+            (chunk.scan)(
+                chunk.fine.run(n - w..n + w + 1),
+                &self.contour,
+                &self.row_max[blocks.clone()],
+                &mut self.best[blocks],
+            );
         }
         let rows = &wide::bytemuck::cast_slice::<Block, f64>(&self.best)[..nw];
         let node = self.nodes.slot_mut(n);
@@ -506,6 +512,7 @@ impl Enveloper {
         });
         if self.level.is_none() {
             let stepped = was_rough && self.reach_range == Some((range.0 - 1, range.1 - 1));
+            let blocks = self.row_max.len();
             for (k, (r, &pad)) in self.row_max.iter_mut().zip(&self.padding).enumerate() {
                 // one sample left the range and one entered: unless the one that left was
                 // the maximum of a row, the maximum is the larger of the old one and the
@@ -513,12 +520,7 @@ impl Enveloper {
                 if stepped && (self.samples.get(range.0 - 1, k).simd_lt(*r) | pad).all() {
                     *r = greater(self.samples.get(range.1, k), *r);
                 } else {
-                    *r = self.samples.fold_column(
-                        range,
-                        k,
-                        Block::splat(f64::NEG_INFINITY),
-                        |m, z| greater(z, m),
-                    );
+                    *r = column_max(self.samples.run(range.0..range.1 + 1), k, blocks);
                 }
             }
         }
@@ -651,11 +653,44 @@ fn row_moment(rows_y: &[f64], z: &[f64]) -> f64 {
 const CHUNK: usize = 5;
 
 /// The cam search over one chunk of row blocks ([`scan`] for one block count).
-type Scan = fn(&Window<Block>, &[f64], i64, usize, &[Block], &mut [Block]);
+type Scan = fn(&[Block], &[f64], &[Block], &mut [Block]);
 
-/// The cam heights at node `n` of the `NB` row blocks from block `first` on (seed Eq. 2):
-/// the exact maximum of `h(x) − z_low(x − X)` over the fine points within the reach,
-/// into `best`, with `slack` the largest road sample of each row within the reach.
+/// A chunk of row blocks: the fine points of its rows and their search.
+#[derive(Debug, Clone)]
+struct RowChunk {
+    /// Its row blocks.
+    blocks: std::ops::Range<usize>,
+    /// The samples of its rows linearly interpolated to the fine grid, one block per
+    /// row pair (padding 0), mirrored.
+    fine: Window<Block>,
+    /// The search of its block count.
+    scan: Scan,
+}
+
+impl RowChunk {
+    /// The chunk of row blocks `blocks` (at most [`CHUNK`]), with fine windows of
+    /// `fine_span` indices.
+    fn new(blocks: std::ops::Range<usize>, fine_span: usize) -> Self {
+        let scan: Scan = match blocks.len() {
+            1 => scan::<1>,
+            2 => scan::<2>,
+            3 => scan::<3>,
+            4 => scan::<4>,
+            _ => scan::<CHUNK>,
+        };
+        Self {
+            fine: Window::mirrored(fine_span, blocks.len()),
+            blocks,
+            scan,
+        }
+    }
+}
+
+/// The cam heights at a node of `NB` row blocks (seed Eq. 2): the exact maximum of
+/// `h(x) − z_low(x − X)` over the fine points within the reach, into `best`, with
+/// `reach` the fine points from the node's reach behind to its reach ahead (the node in
+/// the middle), `contour` the contour at 0, 1, … fine steps and `slack` the largest road
+/// sample of each row within the reach.
 ///
 /// All rows of the chunk at once, outward from the node, until the contour alone rules
 /// out every row's remaining points: with each row's samples ≤ its slack, no offset with
@@ -667,30 +702,22 @@ type Scan = fn(&Window<Block>, &[f64], i64, usize, &[Block], &mut [Block]);
 /// 0, slack 0) have slack − best = 0: since the contour is ≥ 0 and every real row's
 /// slack − best is ≥ 0, they never change the stopping test.
 #[inline]
-fn scan<const NB: usize>(
-    fine: &Window<Block>,
-    contour: &[f64],
-    n: i64,
-    first: usize,
-    slack: &[Block],
-    best: &mut [Block],
-) {
-    let blocks = |i: i64| -> &[Block; NB] {
-        fine.slot(i)[first..first + NB]
-            .try_into()
-            .expect("a chunk of NB blocks")
-    };
+fn scan<const NB: usize>(reach: &[Block], contour: &[f64], slack: &[Block], best: &mut [Block]) {
+    let (reach, rest) = reach.as_chunks::<NB>();
+    assert!(rest.is_empty(), "whole slots");
+    let (behind, reach) = reach.split_at(contour.len() - 1);
+    let (&node, ahead) = reach.split_first().expect("the node's slot");
     let slack: &[Block; NB] = slack.try_into().expect("a chunk of NB blocks");
-    let mut z = *blocks(n);
+    let mut z = node;
     // the largest slack − best over the rows: the contour beyond which nothing can win
     let mut open = largest((0..NB).fold(Block::splat(f64::NEG_INFINITY), |g, k| {
         greater(slack[k] - z[k], g)
     }));
-    for (d, &zl) in (1..).zip(&contour[1..]) {
+    let outward = ahead.iter().zip(behind.iter().rev());
+    for (&zl, (ahead, behind)) in contour[1..].iter().zip(outward) {
         if zl >= open {
             break;
         }
-        let (ahead, behind) = (blocks(n + d), blocks(n - d));
         let zl = Block::splat(zl);
         for k in 0..NB {
             // samples are finite: plain comparisons instead of NaN-aware max
@@ -699,6 +726,15 @@ fn scan<const NB: usize>(
         open = largest((1..NB).fold(slack[0] - z[0], |g, k| greater(slack[k] - z[k], g)));
     }
     best.copy_from_slice(&z);
+}
+
+/// The largest value of block column `k` over the slots of `run` (`width` blocks each),
+/// in index order.
+fn column_max(run: &[Block], k: usize, width: usize) -> Block {
+    run[k..]
+        .iter()
+        .step_by(width)
+        .fold(Block::splat(f64::NEG_INFINITY), |m, &z| greater(z, m))
 }
 
 /// Lanewise `if x > y { x } else { y }` (x86 MAXPD: the second operand when equal or

@@ -3,7 +3,9 @@
 //! The enveloper keeps its road samples, their fine interpolation and the cam-height
 //! nodes in windows like this, indexed by position along the wheel's path (the samples
 //! and fine points as blocks of rows, one SIMD vector each). As the wheel advances only
-//! the slots entering the window are computed; nothing is allocated.
+//! the slots entering the window are computed; nothing is allocated. A mirrored window
+//! stores every slot twice, `capacity` slots apart, so that each run of consecutive
+//! indices is contiguous (the cam search walks it without index arithmetic).
 
 use std::ops::Range;
 
@@ -14,6 +16,8 @@ pub(crate) struct Window<T = f64> {
     hi: i64,
     mask: usize,
     width: usize,
+    /// Whether every slot is also stored `capacity` slots later.
+    mirrored: bool,
     data: Vec<T>,
 }
 
@@ -26,8 +30,19 @@ impl<T: Copy + Default> Window<T> {
             hi: 0,
             mask: cap - 1,
             width,
+            mirrored: false,
             data: vec![T::default(); cap * width],
         }
+    }
+
+    /// A window like [`Window::new`] whose slots are also stored `capacity()` slots
+    /// later, so that every range of the window is one contiguous [`Window::run`]; its
+    /// slots are filled with [`Window::set`].
+    pub(crate) fn mirrored(capacity: usize, width: usize) -> Self {
+        let mut window = Self::new(capacity, width);
+        window.mirrored = true;
+        window.data.extend_from_within(..);
+        window
     }
 
     /// Number of indices the window can hold.
@@ -47,17 +62,10 @@ impl<T: Copy + Default> Window<T> {
         (index as usize & self.mask) * self.width
     }
 
-    /// The values at `index` (which must lie in the window).
-    #[inline]
-    pub(crate) fn slot(&self, index: i64) -> &[T] {
-        debug_assert!((self.lo..self.hi).contains(&index));
-        let o = self.offset(index);
-        &self.data[o..o + self.width]
-    }
-
-    /// The values at `index`, to fill it.
+    /// The values at `index`, to fill it (not in a mirrored window).
     #[inline]
     pub(crate) fn slot_mut(&mut self, index: i64) -> &mut [T] {
+        debug_assert!(!self.mirrored);
         let o = self.offset(index);
         let w = self.width;
         &mut self.data[o..o + w]
@@ -70,29 +78,30 @@ impl<T: Copy + Default> Window<T> {
         self.data[self.offset(index) + j]
     }
 
-    /// Value `j` of every index in `range` (inclusive, within the window), in order,
-    /// folded by `f` from `init`.
+    /// Store `values` (`width` of them) at `index` of a mirrored window, in both copies.
     #[inline]
-    pub(crate) fn fold_column<A>(
-        &self,
-        range: (i64, i64),
-        j: usize,
-        init: A,
-        mut f: impl FnMut(A, T) -> A,
-    ) -> A {
-        debug_assert!(self.lo <= range.0 && range.1 < self.hi);
-        let len = self.data.len();
-        let mut o = self.offset(range.0) + j;
-        let mut acc = init;
-        for _ in 0..(range.1 - range.0 + 1) {
-            acc = f(acc, self.data[o]);
-            // the next index's slot, past the ring buffer's end at its start
-            o += self.width;
-            if o >= len {
-                o -= len;
-            }
+    pub(crate) fn set(&mut self, index: i64, values: impl Iterator<Item = T>) {
+        debug_assert!(self.mirrored);
+        let o = self.offset(index);
+        let w = self.width;
+        let twin = self.capacity() * w;
+        let (first, second) = self.data.split_at_mut(twin);
+        for ((a, b), v) in first[o..o + w]
+            .iter_mut()
+            .zip(&mut second[o..o + w])
+            .zip(values)
+        {
+            (*a, *b) = (v, v);
         }
-        acc
+    }
+
+    /// The slots of `range` (within a mirrored window) one after the other, `width`
+    /// values each.
+    #[inline]
+    pub(crate) fn run(&self, range: Range<i64>) -> &[T] {
+        debug_assert!(self.mirrored && self.lo <= range.start && range.end <= self.hi);
+        let o = self.offset(range.start);
+        &self.data[o..o + (range.end - range.start) as usize * self.width]
     }
 
     /// Make the window cover `need` (at most `capacity()` long), dropping slots on the
@@ -138,14 +147,24 @@ mod tests {
         for i in -2..6 {
             assert_eq!(w.get(i, 0), i as f64);
         }
-        // a column over the ring buffer's wrap, in index order
-        let seen = w.fold_column((-2, 5), 0, Vec::new(), |mut v, z| {
-            v.push(z);
-            v
-        });
-        assert_eq!(seen, (-2..6).map(|i| i as f64).collect::<Vec<_>>());
         // moving back re-enters slots that were overwritten
         assert_eq!(w.cover(-4..1), [-4..-2, 0..0]);
         assert_eq!(w.cover(20..22), [20..22, 0..0]);
+    }
+
+    #[test]
+    fn a_mirrored_run_is_contiguous_over_the_wrap() {
+        let mut w = Window::<f64>::mirrored(4, 2);
+        for range in w.cover(0..4) {
+            for i in range {
+                w.set(i, [i as f64, -(i as f64)].into_iter());
+            }
+        }
+        for range in w.cover(2..6) {
+            for i in range {
+                w.set(i, [i as f64, -(i as f64)].into_iter());
+            }
+        }
+        assert_eq!(w.run(3..6), &[3.0, -3.0, 4.0, -4.0, 5.0, -5.0]);
     }
 }
