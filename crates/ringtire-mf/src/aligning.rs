@@ -129,6 +129,7 @@ pub(crate) struct Residual {
 }
 
 impl Residual {
+    #[inline(always)]
     pub fn new(c: &Coefficients, k: &Common, z: &Zeta, m: &MzInputs) -> Self {
         let (a, s) = (&c.aligning, &c.scaling);
         let R0 = c.dimension.unloaded_radius;

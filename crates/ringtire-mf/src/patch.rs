@@ -8,6 +8,7 @@ use crate::params::{Coefficients, MfVersion};
 use crate::radii::cz_pressure;
 
 /// (a, b) [m] at load `fz` [N] and pressure change `dpi`.
+#[inline]
 pub(crate) fn half_length_width(
     c: &Coefficients,
     version: MfVersion,
@@ -52,6 +53,7 @@ const CBRT_GUESS: u64 = 0x2A9F_7893_782D_A1CE;
 /// divisions where `f64::cbrt` takes some 150: within 0.73 ulp of ∛x (1 ulp of `f64::cbrt`,
 /// tested). Outside [1e-300, 1e300] (0, subnormal, ∞, NaN, where y³ could overflow)
 /// `f64::cbrt`.
+#[inline]
 fn cube_root(x: f64) -> f64 {
     if !(1e-300..=1e300).contains(&x) {
         return x.cbrt();

@@ -22,6 +22,7 @@ pub(crate) struct ContactGeometry {
 
 impl ContactGeometry {
     /// The frame of a wheel with spin axis `e_yc` (in E) on a plane with upward normal `n`.
+    #[inline]
     pub fn new(e_yc: &Vec3, n: &Vec3) -> Self {
         let sin_g = e_yc.dot(n).clamp(-1.0, 1.0);
         let cos_g = (1.0 - sin_g * sin_g).sqrt();

@@ -88,7 +88,7 @@ pub(crate) struct LaggedForces {
 /// pneumatic trail and the rolling resistance, is scaled by s = clamp(Vx/VXLOW, −1, 1):
 /// the trail moment −t·Fy and My reverse with the travel and vanish at rest.
 #[allow(clippy::too_many_arguments)]
-#[inline]
+#[inline(always)]
 pub(crate) fn lagged_forces(
     mf: &MagicFormula,
     lim: &SlipLimits,
