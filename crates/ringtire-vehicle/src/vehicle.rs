@@ -267,7 +267,8 @@ struct WheelSystem<'a, T: Tire> {
     /// torque and the suspension's travel force over the stages of one step.
     stage: Cell<usize>,
     mean: Cell<(Vec3, Vec3, f64, f64)>,
-    start: Cell<TireOutput>,
+    /// The sample's tire output, which the first stage (the start of the step) sets.
+    start: &'a Cell<TireOutput>,
 }
 
 /// Where [`Vehicle::evaluate`] takes the hub wrenches from.
@@ -1284,7 +1285,7 @@ impl<T: Tire> Vehicle<T> {
             t0: self.time,
             stage: Cell::new(0),
             mean: Cell::new((Vec3::zeros(), Vec3::zeros(), 0.0, 0.0)),
-            start: Cell::new(TireOutput::default()),
+            start: Cell::from_mut(&mut self.sample.tire[i]),
         };
         let before = if wheel.locked {
             0.0
@@ -1324,7 +1325,6 @@ impl<T: Tire> Vehicle<T> {
         // included); the tire's wrench is the RK4-weighted mean of its stages.
         let (force, moment, t_tire, suspension) = wheel.mean.get();
         let spin = wheel.inertia * (omega - before) / h;
-        self.sample.tire[i] = wheel.start.get();
         HubWrench {
             force,
             moment,
