@@ -114,15 +114,17 @@ impl TrackProfile {
     /// Left and right track heights at x [m].
     #[inline(always)]
     pub fn tracks(&self, x: f64) -> (f64, f64) {
-        let n = self.left.len();
+        let (left, right) = (&self.left[..], &self.right[..self.left.len()]);
+        let n = left.len();
         let (i, j, t) = match &self.grid {
             Grid::Uniform { x0, dx } => {
                 let f = (x - x0) / dx;
                 match self.extension {
                     Extension::Hold => {
                         let f = f.clamp(0.0, (n - 1) as f64);
-                        let i = (f as usize).min(n - 2);
-                        (i, i + 1, f - i as f64)
+                        let i = (f as i64).min(n as i64 - 2);
+                        let t = f - i as f64;
+                        (i as usize, i as usize + 1, t)
                     }
                     Extension::Periodic => {
                         let f = if (0.0..n as f64).contains(&f) {
@@ -130,12 +132,11 @@ impl TrackProfile {
                         } else {
                             f.rem_euclid(n as f64)
                         };
-                        let i = (f as usize).min(n - 1);
-                        (
-                            i,
-                            if i + 1 == n { 0 } else { i + 1 },
-                            (f - i as f64).clamp(0.0, 1.0),
-                        )
+                        // f in [0, n] (or NaN): t = f − i is exact and in [0, 1]
+                        let i = (f as i64).min(n as i64 - 1);
+                        let t = f - i as f64;
+                        let i = i as usize;
+                        (i, if i + 1 == n { 0 } else { i + 1 }, t)
                     }
                 }
             }
@@ -145,8 +146,8 @@ impl TrackProfile {
                 (k - 1, k, t)
             }
         };
-        let l = self.left[i] + t * (self.left[j] - self.left[i]);
-        let r = self.right[i] + t * (self.right[j] - self.right[i]);
+        let l = left[i] + t * (left[j] - left[i]);
+        let r = right[i] + t * (right[j] - right[i]);
         (l, r)
     }
 }
