@@ -713,17 +713,25 @@ fn scan<const NB: usize>(reach: &[Block], contour: &[f64], slack: &[Block], best
     let mut open = largest((0..NB).fold(Block::splat(f64::NEG_INFINITY), |g, k| {
         greater(slack[k] - z[k], g)
     }));
-    let outward = ahead.iter().zip(behind.iter().rev());
-    for (&zl, (ahead, behind)) in contour[1..].iter().zip(outward) {
-        if zl >= open {
-            break;
+    let mut outward = contour[1..]
+        .iter()
+        .zip(ahead.iter().zip(behind.iter().rev()));
+    // two offsets per turn: the maxima alternate between registers instead of moving back
+    'scan: loop {
+        for _ in 0..2 {
+            let Some((&zl, (ahead, behind))) = outward.next() else {
+                break 'scan;
+            };
+            if zl >= open {
+                break 'scan;
+            }
+            let zl = Block::splat(zl);
+            for k in 0..NB {
+                // samples are finite: plain comparisons instead of NaN-aware max
+                z[k] = greater(greater(behind[k], ahead[k]) - zl, z[k]);
+            }
+            open = largest((1..NB).fold(slack[0] - z[0], |g, k| greater(slack[k] - z[k], g)));
         }
-        let zl = Block::splat(zl);
-        for k in 0..NB {
-            // samples are finite: plain comparisons instead of NaN-aware max
-            z[k] = greater(greater(behind[k], ahead[k]) - zl, z[k]);
-        }
-        open = largest((1..NB).fold(slack[0] - z[0], |g, k| greater(slack[k] - z[k], g)));
     }
     best.copy_from_slice(&z);
 }
@@ -731,10 +739,8 @@ fn scan<const NB: usize>(reach: &[Block], contour: &[f64], slack: &[Block], best
 /// The largest value of block column `k` over the slots of `run` (`width` blocks each),
 /// in index order.
 fn column_max(run: &[Block], k: usize, width: usize) -> Block {
-    run[k..]
-        .iter()
-        .step_by(width)
-        .fold(Block::splat(f64::NEG_INFINITY), |m, &z| greater(z, m))
+    run.chunks_exact(width)
+        .fold(Block::splat(f64::NEG_INFINITY), |m, slot| greater(slot[k], m))
 }
 
 /// Lanewise `if x > y { x } else { y }` (x86 MAXPD: the second operand when equal or
