@@ -82,10 +82,13 @@ impl Rk4 {
     }
 }
 
-/// `out = x + c·k`, element-wise.
+/// `out = x + c·k`, element-wise (the three of one length: one loop without bounds checks).
+#[inline]
 fn combine(out: &mut [f64], x: &[f64], c: f64, k: &[f64]) {
-    for ((o, xi), ki) in out.iter_mut().zip(x).zip(k) {
-        *o = xi + c * ki;
+    let n = out.len();
+    let (x, k) = (&x[..n], &k[..n]);
+    for i in 0..n {
+        out[i] = x[i] + c * k[i];
     }
 }
 
