@@ -740,7 +740,9 @@ fn scan<const NB: usize>(reach: &[Block], contour: &[f64], slack: &[Block], best
 /// in index order.
 fn column_max(run: &[Block], k: usize, width: usize) -> Block {
     run.chunks_exact(width)
-        .fold(Block::splat(f64::NEG_INFINITY), |m, slot| greater(slot[k], m))
+        .fold(Block::splat(f64::NEG_INFINITY), |m, slot| {
+            greater(slot[k], m)
+        })
 }
 
 /// Lanewise `if x > y { x } else { y }` (x86 MAXPD: the second operand when equal or
