@@ -278,14 +278,55 @@ enum Hub<'a> {
     Evaluate,
     /// Only set up the wheels' held inputs (the tires are evaluated in `advance_wheel`);
     /// the chassis is not solved, the evaluation's accelerations are left at zero. With
-    /// the corner kinematics at the state's travels when the caller has them.
-    Deferred(Option<&'a Kinematics>),
+    /// the corner kinematics and carriers at the state when the caller has them.
+    Deferred(Option<&'a Carriers>),
     /// The wheels' mean wrenches over the step (outputs from the last sample).
     Mean(&'a [HubWrench; 4]),
 }
 
 /// The corner kinematics of the four wheels at their travels.
 type Kinematics = [crate::suspension::CornerKinematics; 4];
+
+/// The corner kinematics at a state's travels and the wheel carriers' rotations in the
+/// body at its wheel angles (steer, camber rotation).
+#[derive(Debug, Clone, Copy)]
+struct Carriers {
+    kins: Kinematics,
+    steer: [f64; 4],
+    camber: [f64; 4],
+    r_BC: [Rot3; 4],
+}
+
+impl Carriers {
+    /// Wheel `i`'s carrier rotation at `steer` and `camber` [rad]: the one held when the
+    /// angles are the same numbers.
+    fn rotation(&self, i: usize, steer: f64, camber: f64) -> Rot3 {
+        if steer.to_bits() == self.steer[i].to_bits()
+            && camber.to_bits() == self.camber[i].to_bits()
+        {
+            self.r_BC[i]
+        } else {
+            carrier_in_body(steer, camber)
+        }
+    }
+}
+
+/// The carrier's rotation in the body: steer δ about z, then camber γ about x, Rz(δ)·Rx(γ).
+fn carrier_in_body(steer: f64, camber: f64) -> Rot3 {
+    let (sd, cd) = steer.sin_cos();
+    let (sg, cg) = camber.sin_cos();
+    Rot3::from_matrix_unchecked(nalgebra::Matrix3::new(
+        cd,
+        -sd * cg,
+        sd * sg,
+        sd,
+        cd * cg,
+        -cd * sg,
+        0.0,
+        sg,
+        cg,
+    ))
+}
 
 /// The corner kinematics at the travels and the wheel angles (steer, camber rotation,
 /// rack travel, steer rates) of one chassis state.
@@ -657,6 +698,8 @@ impl<T: Tire> Vehicle<T> {
         )
     }
 
+    /// The tire input of wheel `i` at `st` (body orientation `r_EB`) on `plane`, its carrier
+    /// at `r_BC` in the body, with the front wheels' steer rates `steer_rate` [rad/s].
     #[allow(clippy::too_many_arguments)]
     fn tire_input_with(
         &self,
@@ -665,24 +708,9 @@ impl<T: Tire> Vehicle<T> {
         r_EB: &Rot3,
         plane: EffectivePlane,
         steer_rate: [f64; 2],
-        steer: f64,
-        camber: f64,
+        r_BC: &Rot3,
         kin: &crate::suspension::CornerKinematics,
     ) -> TireInput {
-        // Carrier in the body: steer about z, then camber about x, Rz(δ)·Rx(γ).
-        let (sd, cd) = steer.sin_cos();
-        let (sg, cg) = camber.sin_cos();
-        let r_BC = Rot3::from_matrix_unchecked(nalgebra::Matrix3::new(
-            cd,
-            -sd * cg,
-            sd * sg,
-            sd,
-            cd * cg,
-            -cd * sg,
-            0.0,
-            sg,
-            cg,
-        ));
         let v_B = st.v_B + st.w_B.cross(&kin.r) + kin.dr_ds * st.travel_rate[i];
         let dsteer = if i < 2 { steer_rate[i] } else { 0.0 };
         let w_B = st.w_B + kin.drot_ds * st.travel_rate[i] + Vec3::z() * dsteer;
@@ -706,7 +734,7 @@ impl<T: Tire> Vehicle<T> {
             (Hub::Mean(_), Some(set_up)) => set_up,
             _ => {
                 let kins = match hub {
-                    Hub::Deferred(Some(kins)) => *kins,
+                    Hub::Deferred(Some(carriers)) => carriers.kins,
                     _ => self.corner_kinematics(&st),
                 };
                 (kins, self.wheel_angles_with(&st, &kins))
@@ -777,9 +805,13 @@ impl<T: Tire> Vehicle<T> {
             // held for the wheel's RK4.
             let input = match hub {
                 Hub::Mean(_) if stateful => self.held[i].input,
-                _ => self.tire_input_with(
-                    i, &st, &r_EB, planes[i], steer_rate, steer[i], camber[i], &kin,
-                ),
+                _ => {
+                    let r_BC = match hub {
+                        Hub::Deferred(Some(carriers)) => carriers.rotation(i, steer[i], camber[i]),
+                        _ => carrier_in_body(steer[i], camber[i]),
+                    };
+                    self.tire_input_with(i, &st, &r_EB, planes[i], steer_rate, &r_BC, &kin)
+                }
             };
             let out = match hub {
                 Hub::Evaluate => self.tire.evaluate(&self.tire_state[i], &input).1,
@@ -1040,8 +1072,8 @@ impl<T: Tire> Vehicle<T> {
             return self.step(h, controls, &planes);
         }
         let st = &self.current_state();
-        let kins = self.corner_kinematics(st);
-        let now = self.tire_inputs_of(st, &kins, &[EffectivePlane::level(0.0); 4]);
+        let carriers = self.carriers(st);
+        let now = self.tire_inputs_of(st, &carriers, &[EffectivePlane::level(0.0); 4]);
         let carried = self.carried_planes.take();
         let paths: [PlanePath; 4] = std::array::from_fn(|i| {
             let pose = |tau: f64| WheelPose {
@@ -1063,22 +1095,22 @@ impl<T: Tire> Vehicle<T> {
                 start,
             )
         });
-        self.step_along(h, controls, &paths, &kins)?;
+        self.step_along(h, controls, &paths, &carriers)?;
         self.carried_planes = Some(paths.map(|p| *p.end()));
         Ok(())
     }
 
-    /// [`Self::step`] with each wheel's plane over the step from `paths`, `kins` the
-    /// corner kinematics at the state's travels.
+    /// [`Self::step`] with each wheel's plane over the step from `paths`, `carriers` the
+    /// corner kinematics and carriers at the state.
     fn step_along(
         &mut self,
         h: f64,
         controls: &Controls,
         paths: &[PlanePath; 4],
-        kins: &Kinematics,
+        carriers: &Carriers,
     ) -> Result<(), VehicleError> {
         self.set_controls(h, controls)?;
-        self.advance(h, paths, Some(kins))
+        self.advance(h, paths, Some(carriers))
     }
 
     /// Take `controls` for a step of `h` [s] (the steering rate over the step).
@@ -1106,13 +1138,13 @@ impl<T: Tire> Vehicle<T> {
         Ok(())
     }
 
-    /// Advance by `h` [s] under the controls taken, each wheel's plane from `paths` (`kins`:
-    /// the corner kinematics at the state's travels, if the caller has them).
+    /// Advance by `h` [s] under the controls taken, each wheel's plane from `paths`
+    /// (`carriers`: the corner kinematics and carriers at the state, if the caller has them).
     fn advance(
         &mut self,
         h: f64,
         paths: &[PlanePath; 4],
-        kins: Option<&Kinematics>,
+        carriers: Option<&Carriers>,
     ) -> Result<(), VehicleError> {
         let planes = &paths.map(|p| *p.start());
         let controls = self.controls;
@@ -1122,7 +1154,7 @@ impl<T: Tire> Vehicle<T> {
             (self.state.v_B, self.state.w_B) = self.predicted_velocities();
         }
         let hub = if n > 0 {
-            Hub::Deferred(kins)
+            Hub::Deferred(carriers)
         } else {
             Hub::Evaluate
         };
@@ -1383,7 +1415,7 @@ impl<T: Tire> Vehicle<T> {
     /// The tire inputs of the current state on `planes` (FL, FR, RL, RR).
     pub fn tire_inputs(&self, planes: &[EffectivePlane; 4]) -> [TireInput; 4] {
         let st = &self.current_state();
-        self.tire_inputs_of(st, &self.corner_kinematics(st), planes)
+        self.tire_inputs_of(st, &self.carriers(st), planes)
     }
 
     /// The corner kinematics at the travels of `st`.
@@ -1391,18 +1423,37 @@ impl<T: Tire> Vehicle<T> {
         std::array::from_fn(|i| self.kin(i, st.travel[i]))
     }
 
-    /// The tire inputs of `st` with its corner kinematics `kins` on `planes`.
+    /// The corner kinematics and the wheel carriers at `st` (the steering wheel's angle
+    /// as taken).
+    fn carriers(&self, st: &ChassisState) -> Carriers {
+        let kins = self.corner_kinematics(st);
+        let (steer, camber, _, _) = self.wheel_angles_with(st, &kins);
+        Carriers {
+            kins,
+            steer,
+            camber,
+            r_BC: std::array::from_fn(|i| carrier_in_body(steer[i], camber[i])),
+        }
+    }
+
+    /// The tire inputs of `st` with its corner kinematics and carriers on `planes`, the
+    /// steer rates left out.
     fn tire_inputs_of(
         &self,
         st: &ChassisState,
-        kins: &Kinematics,
+        carriers: &Carriers,
         planes: &[EffectivePlane; 4],
     ) -> [TireInput; 4] {
-        let (steer, camber, _, _) = self.wheel_angles_with(st, kins);
         let r_EB = st.q_EB.to_rotation_matrix();
         std::array::from_fn(|i| {
             self.tire_input_with(
-                i, st, &r_EB, planes[i], [0.0; 2], steer[i], camber[i], &kins[i],
+                i,
+                st,
+                &r_EB,
+                planes[i],
+                [0.0; 2],
+                &carriers.r_BC[i],
+                &carriers.kins[i],
             )
         })
     }
