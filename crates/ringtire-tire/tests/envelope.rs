@@ -5,7 +5,8 @@ use ringtire_core::{Rot3, Vec3};
 use ringtire_road::Road;
 use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
 use ringtire_tire::envelope::{
-    EnvelopeError, EnvelopeParams, Enveloper, WheelPose, contour_height, contour_reach,
+    EnvelopeError, EnvelopeParams, Enveloper, FINE_PER_SAMPLE, WheelPose, contour_height,
+    contour_reach,
 };
 
 /// TNO 205/60R15 at Fz = 4000 N: a = 0.0659 m, b = 0.0705 m (literature.md §2, §5.1).
@@ -88,12 +89,13 @@ fn flat_road_gives_the_level_plane_at_its_height() {
 }
 
 /// On a planar road every cam rises by the same lift L(m) = max_d (m·d − z_low(d))
-/// over the fine grid of road points (spacing ROAD_INCREMENT/4), so the slopes are exact
-/// and the height is the road's plus L.
+/// over the fine grid of road points (spacing ROAD_INCREMENT/FINE_PER_SAMPLE), so the
+/// slopes are exact and the height is the road's plus L.
 #[test]
 fn inclined_plane_is_reproduced_with_the_analytic_cam_lift() {
     let p = EnvelopeParams::tno_205_60r15();
-    let (sx, sy) = (0.05, -0.03);
+    // steep enough for a lift on the 5 mm grid along both headings (m = 0.080, 0.062)
+    let (sx, sy) = (0.08, -0.03);
     let road = Plane { z0: 0.2, sx, sy };
     for yaw in [0.0f64, 0.4] {
         let mut env = Enveloper::new(p, B).unwrap();
@@ -113,7 +115,7 @@ fn inclined_plane_is_reproduced_with_the_analytic_cam_lift() {
             "{} vs {q}",
             e.beta_x.tan()
         );
-        let h = p.road_increment / 4.0;
+        let h = p.road_increment / FINE_PER_SAMPLE as f64;
         let reach = contour_reach(p.max_step, p.a_e, p.b_e, p.c_e);
         let lift = (0..=(reach / h) as i64)
             .map(|d| {
@@ -121,7 +123,8 @@ fn inclined_plane_is_reproduced_with_the_analytic_cam_lift() {
                 (m.abs() * d - contour_height(d, p.a_e, p.b_e, p.c_e)).max(0.0)
             })
             .fold(0.0, f64::max);
-        assert!(lift > 0.0 && lift < 1e-4, "lift {lift}");
+        // a lift, and a small one (0.11 and 0.23 mm for these slopes)
+        assert!(lift > 0.0 && lift < 5e-4, "lift {lift}");
         assert!((e.height - (road.height(x, y) + lift)).abs() < 1e-12);
         // the normal is that of the plane z = z0 + sx·x + sy·y
         let n = Vec3::new(-sx, -sy, 1.0).normalize();
@@ -133,8 +136,8 @@ fn inclined_plane_is_reproduced_with_the_analytic_cam_lift() {
                 m.abs() * d - contour_height(d, p.a_e, p.b_e, p.c_e)
             })
             .fold(0.0, f64::max);
-        // bound: z_low''(3.5 mm)·h²/8 ≈ 7.5 m⁻¹ · (2.5 mm)² / 8 ≈ 6e-6 m
-        assert!(cont - lift < 1e-5, "{cont} vs {lift}");
+        // bound: z_low''·h²/8 with z_low'' ≤ 7.5 m⁻¹ from 3.5 mm on (2.3e-5 m at 5 mm)
+        assert!(cont - lift < 7.5 * h * h / 8.0, "{cont} vs {lift}");
     }
 }
 
@@ -423,7 +426,7 @@ fn cam_heights_equal_the_brute_force_maximum() {
         ("both", &both),
         ("holes", &holes),
     ];
-    let h = p.road_increment / 4.0;
+    let h = p.road_increment / FINE_PER_SAMPLE as f64;
     let w = (contour_reach(p.max_step, p.a_e, p.b_e, p.c_e) / h).floor() as i64;
     let contour: Vec<f64> = (0..=w)
         .map(|d| contour_height(d as f64 * h, p.a_e, p.b_e, p.c_e))
@@ -451,8 +454,8 @@ fn cam_heights_equal_the_brute_force_maximum() {
             if z.is_finite() { z } else { 0.0 }
         };
         let fine = |f: i64, y: f64| {
-            let i = f.div_euclid(4);
-            let t = f.rem_euclid(4) as f64 / 4.0;
+            let m = FINE_PER_SAMPLE as i64;
+            let (i, t) = (f.div_euclid(m), f.rem_euclid(m) as f64 / m as f64);
             let (z0, z1) = (sample(i, y), sample(i + 1, y));
             z0 + t * (z1 - z0)
         };

@@ -64,8 +64,12 @@ const LANES: usize = 2;
 type Block = f64x2;
 
 /// Fine interpolation points per road sample: the cam-height nodes are spaced
-/// `road_increment / FINE_PER_SAMPLE` apart.
-pub const FINE_PER_SAMPLE: usize = 4;
+/// `road_increment / FINE_PER_SAMPLE` apart (5 mm at the .tir's 10 mm). Against 16 points
+/// per sample, 2 change every Δ peak-to-peak value of the oblique-cleat scenario by at most
+/// 0.15 % (4: 0.04 %) and the rough-road vehicle run by 1.2 % of σ in Fx, 0.2 % in Fz
+/// (4: 0.45 %, 0.07 %), a thirtieth of its 2 ms step's own error (`docs/enveloping.md`);
+/// 1 point quantises the cam's reach to the sample spacing (a cleat's hump 1 cm long).
+pub const FINE_PER_SAMPLE: usize = 2;
 
 /// Largest relative change of the contact half-width b before the cam rows are moved
 /// (and the cache rebuilt).
