@@ -59,6 +59,7 @@ impl OdeState for RingState {
         }
     }
 
+    #[inline]
     fn pack(&self, out: &mut [f64]) {
         // One bounds check for the whole state.
         let out: &mut [f64; Self::LEN] =
@@ -79,6 +80,7 @@ impl OdeState for RingState {
         out[18] = self.gamma;
     }
 
+    #[inline]
     fn unpack(src: &[f64]) -> Self {
         let src: &[f64; Self::LEN] = src[..Self::LEN].try_into().expect("a slice of LEN");
         let v = |i: usize| Vec3::new(src[3 * i], src[3 * i + 1], src[3 * i + 2]);
