@@ -517,14 +517,28 @@ impl Enveloper {
         if self.level.is_none() {
             let stepped = was_rough && self.reach_range == Some((range.0 - 1, range.1 - 1));
             let blocks = self.row_max.len();
-            for (k, (r, &pad)) in self.row_max.iter_mut().zip(&self.padding).enumerate() {
+            let reach = self.samples.run(range.0..range.1 + 1);
+            if stepped {
                 // one sample left the range and one entered: unless the one that left was
                 // the maximum of a row, the maximum is the larger of the old one and the
                 // new sample (else the block is recomputed: the same maxima)
-                if stepped && (self.samples.get(range.0 - 1, k).simd_lt(*r) | pad).all() {
-                    *r = greater(self.samples.get(range.1, k), *r);
-                } else {
-                    *r = column_max(self.samples.run(range.0..range.1 + 1), k, blocks);
+                let left = self.samples.run(range.0 - 1..range.0);
+                let entered = &reach[reach.len() - blocks..];
+                let steps = self
+                    .row_max
+                    .iter_mut()
+                    .zip(&self.padding)
+                    .zip(left.iter().zip(entered));
+                for (k, ((r, &pad), (&out, &new))) in steps.enumerate() {
+                    *r = if (out.simd_lt(*r) | pad).all() {
+                        greater(new, *r)
+                    } else {
+                        column_max(reach, k, blocks)
+                    };
+                }
+            } else {
+                for (k, r) in self.row_max.iter_mut().enumerate() {
+                    *r = column_max(reach, k, blocks);
                 }
             }
         }
