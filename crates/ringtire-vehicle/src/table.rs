@@ -157,6 +157,7 @@ impl Table {
     }
 
     /// Value and slope (y, dy/dx) at `x`.
+    #[inline]
     pub fn eval(&self, x: f64) -> (f64, f64) {
         let [lo, hi] = self.ends;
         if x <= lo[0] {
@@ -198,6 +199,7 @@ impl Table {
     }
 
     /// Value at `x`.
+    #[inline]
     pub fn value(&self, x: f64) -> f64 {
         self.eval(x).0
     }
