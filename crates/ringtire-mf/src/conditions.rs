@@ -2,7 +2,7 @@
 //! flag, as MF-Tyre and MFeval do), and the low-speed reduction below VXLOW
 //! (MFeval `Solver.parseInputs`).
 
-use crate::params::MfParams;
+use crate::params::{Coefficients, MfParams};
 
 /// One operating point, in ISO-W at the contact point with MF-Tyre / MFeval sign
 /// conventions (`design.md` §1): κ = −Vsx/|Vx|, tan α = Vsy/|Vx|.
@@ -201,12 +201,9 @@ impl Conditions {
         if vx < 0.0 {
             s.phit = -s.phit;
         }
-        if vx.abs() < vxlow {
-            let speed_sum = vx.abs() + (input.alpha.tan() * vx).abs();
-            if speed_sum < vxlow {
-                s.alpha *= speed_sum / vxlow;
-            }
-        }
+        let (alpha, alpha_flags) = limited_alpha(c, input.alpha, vx);
+        s.alpha = alpha;
+        flags |= alpha_flags;
         let clamp = |v: &mut f64, lo: f64, hi: f64, f_lo: u16, f_hi: u16, flags: &mut u16| {
             if *v < lo {
                 *v = lo;
@@ -216,14 +213,6 @@ impl Conditions {
                 *flags |= f_hi;
             }
         };
-        clamp(
-            &mut s.alpha,
-            c.slip_angle_range.alpmin,
-            c.slip_angle_range.alpmax,
-            LimitFlags::ALPHA_LOW,
-            LimitFlags::ALPHA_HIGH,
-            &mut flags,
-        );
         clamp(
             &mut s.gamma,
             c.inclination_range.cammin,
@@ -259,5 +248,37 @@ impl Conditions {
         }
         s.flags = LimitFlags(flags);
         s
+    }
+
+    /// The slip angle `alpha` [rad] at speed `vx` [m/s] as [`Self::new`] limits it.
+    #[inline(always)]
+    pub fn alpha(params: &MfParams, alpha: f64, vx: f64, limits: bool) -> f64 {
+        if limits {
+            limited_alpha(&params.c, alpha, vx).0
+        } else {
+            alpha
+        }
+    }
+}
+
+/// α reduced below VXLOW with the slip speed, then clamped to [ALPMIN, ALPMAX] (MFeval
+/// `parseInputs`), with the flag of the clamp.
+#[inline(always)]
+fn limited_alpha(c: &Coefficients, alpha: f64, vx: f64) -> (f64, u16) {
+    let vxlow = c.model.vxlow;
+    let mut limited = alpha;
+    if vx.abs() < vxlow {
+        let speed_sum = vx.abs() + (alpha.tan() * vx).abs();
+        if speed_sum < vxlow {
+            limited *= speed_sum / vxlow;
+        }
+    }
+    let (lo, hi) = (c.slip_angle_range.alpmin, c.slip_angle_range.alpmax);
+    if limited < lo {
+        (lo, LimitFlags::ALPHA_LOW)
+    } else if limited > hi {
+        (hi, LimitFlags::ALPHA_HIGH)
+    } else {
+        (limited, 0)
     }
 }

@@ -230,17 +230,16 @@ impl MagicFormula {
     /// `alpha_trail` [rad] (limited as α is): the rigid ring's trail slip α_t' (seed Eq. 10),
     /// for a fraction of a second evaluation.
     pub fn forces_with_trail(&self, input: &MfInput, alpha_trail: f64) -> (MfForces, Trail) {
-        let trail_input = MfInput {
-            alpha: alpha_trail,
-            ..*input
-        };
         if self.options.turn_slip {
             // The turn-slip factors ζ depend on α: a second evaluation, not a second trail.
-            let g = self.forces(&trail_input);
+            let g = self.forces(&MfInput {
+                alpha: alpha_trail,
+                ..*input
+            });
             return (self.forces(input), Trail { t: g.t, mzr: g.mzr });
         }
         let s = Conditions::new(&self.params, input, self.options.limits);
-        let alpha_t = Conditions::new(&self.params, &trail_input, self.options.limits).alpha;
+        let alpha_t = Conditions::alpha(&self.params, alpha_trail, input.vx, self.options.limits);
         self.forces_at(&s, 0.0, Some(alpha_t))
     }
 
