@@ -136,7 +136,8 @@ fn inclined_plane_is_reproduced_with_the_analytic_cam_lift() {
                 m.abs() * d - contour_height(d, p.a_e, p.b_e, p.c_e)
             })
             .fold(0.0, f64::max);
-        // bound: z_low''·h²/8 with z_low'' ≤ 7.5 m⁻¹ from 3.5 mm on (2.3e-5 m at 5 mm)
+        // bound: z_low''·h²/8 with z_low'' ≤ 7.5 m⁻¹ from 3.5 mm on, where both optima lie
+        // (z_low' = m at 8.5 and 5.2 mm): 2.3e-5 m at 5 mm
         assert!(cont - lift < 7.5 * h * h / 8.0, "{cont} vs {lift}");
     }
 }

@@ -384,22 +384,15 @@ impl Enveloper {
         }
         let blocks = self.best.len();
         for chunk in &mut self.chunks {
-            for range in chunk.fine.cover(f_lo..f_hi) {
-                if range.is_empty() {
-                    continue;
-                }
-                // fine point f between samples i = ⌊f/m⌋ and i + 1, sample pair by sample pair
-                let (i_lo, i_hi) = (range.start.div_euclid(m), (range.end - 1).div_euclid(m));
-                let pairs = self.samples.run(i_lo..i_hi + 2).windows(2 * blocks);
-                for (i, pair) in (i_lo..=i_hi).zip(pairs.step_by(blocks)) {
-                    let (z0, z1) = pair.split_at(blocks);
-                    let (z0, z1) = (&z0[chunk.blocks.clone()], &z1[chunk.blocks.clone()]);
-                    for f in range.start.max(i * m)..range.end.min((i + 1) * m) {
-                        let t = Block::splat(f.rem_euclid(m) as f64 / m as f64);
-                        let fine = z0.iter().zip(z1).map(|(&a, &b)| a + t * (b - a));
-                        chunk.fine.set(f, fine);
-                    }
-                }
+            for f in chunk.fine.cover(f_lo..f_hi).into_iter().flatten() {
+                // fine point f between samples i = ⌊f/m⌋ and i + 1
+                let i = f.div_euclid(m);
+                let t = Block::splat(f.rem_euclid(m) as f64 / m as f64);
+                let (z0, z1) = self.samples.run(i..i + 2).split_at(blocks);
+                let (z0, z1) = (&z0[chunk.blocks.clone()], &z1[chunk.blocks.clone()]);
+                chunk
+                    .fine
+                    .set(f, z0.iter().zip(z1).map(|(&a, &b)| a + t * (b - a)));
             }
         }
         for range in self.nodes.cover(n_lo..n_hi) {
