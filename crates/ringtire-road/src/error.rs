@@ -30,7 +30,7 @@ pub enum RoadError {
         message: String,
     },
     /// A data file (CSV profile, CRG) is malformed at a line.
-    #[error("{path}: line {line}: {message}")]
+    #[error("{path}: {}{message}", at_line(*line))]
     Data {
         /// The file.
         path: PathBuf,
@@ -47,6 +47,15 @@ pub enum RoadError {
         /// The error.
         source: Box<RoadError>,
     },
+}
+
+/// "line N: " for a 1-based line, nothing for 0 (the file as a whole).
+fn at_line(line: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!("line {line}: ")
+    }
 }
 
 impl RoadError {

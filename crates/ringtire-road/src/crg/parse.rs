@@ -643,7 +643,15 @@ fn read_records(h: &Header, data: &[u8]) -> Result<Vec<Vec<f64>>, String> {
             .ok_or("binary data need REFERENCE_LINE_END_U")?;
         let n_expected = ((u_last - h.raw.u_first) / h.raw.du + 0.5).max(0.0) as usize + 1;
         let available = data.len() / record;
-        for r in 0..n_expected.min(available) {
+        // OpenCRG's loader refuses such a file too ("this file's data section does not
+        // contain enough records"); records beyond the header's count are ignored.
+        if available < n_expected {
+            return Err(format!(
+                "the data section has {available} records, the header's reference line \
+                 (REFERENCE_LINE_START_U to END_U by INCREMENT) needs {n_expected}"
+            ));
+        }
+        for r in 0..n_expected {
             for (c, col) in cols.iter_mut().enumerate() {
                 let at = r * record + c * width;
                 let v = if h.format_double {
@@ -733,6 +741,18 @@ mod tests {
         assert_eq!(atof("1.0D+00"), 1.0);
         assert_eq!(atof("   "), 0.0);
         assert_eq!(atof(" 7.3000000000000000e+002"), 730.0);
+    }
+
+    #[test]
+    fn a_truncated_binary_data_section_is_an_error() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/crg/belgian_block.crg");
+        let bytes = std::fs::read(&path).expect("the example file is in data/crg");
+        assert!(parse(&bytes, &path).is_ok());
+        // u from 730 to 740 m by 0.01 m: 1001 cross sections; the file cut in half
+        let err = parse(&bytes[..bytes.len() / 2], &path)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("needs 1001"), "{err}");
     }
 
     #[test]
