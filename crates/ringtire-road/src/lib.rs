@@ -97,3 +97,19 @@ impl Road for AnyRoad {
         }
     }
 }
+
+impl AnyRoad {
+    /// The largest height (or depth) of a cleat, pothole or step in the road, its layers
+    /// included [m]; `None` without one.
+    pub fn largest_obstacle(&self) -> Option<f64> {
+        match self {
+            AnyRoad::Obstacle(o) => Some(o.height.abs()),
+            AnyRoad::Layers(l) => l
+                .layers
+                .iter()
+                .filter_map(AnyRoad::largest_obstacle)
+                .reduce(f64::max),
+            AnyRoad::Flat(_) | AnyRoad::Profile(_) | AnyRoad::Crg(_) => None,
+        }
+    }
+}

@@ -341,10 +341,13 @@ impl Scenario {
 fn parse_error(file: &Path, text: &str, e: &toml::de::Error) -> SimError {
     let (line, column, table) = match e.span() {
         Some(span) => {
-            let before = &text[..span.start.min(text.len())];
+            let start = span.start.min(text.len());
+            let before = &text[..start];
             let line = before.matches('\n').count() + 1;
             let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-            (line, column, enclosing_table(before))
+            // a span may start at a table's own header (a field unknown to a `kind`)
+            let line_end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+            (line, column, enclosing_table(&text[..line_end]))
         }
         None => (0, 0, None),
     };
@@ -361,7 +364,7 @@ fn parse_error(file: &Path, text: &str, e: &toml::de::Error) -> SimError {
     }
 }
 
-/// The last `[table]` header in `before` (the table a position belongs to).
+/// The last `[table]` header in `before` (the table of a position on its last line).
 fn enclosing_table(before: &str) -> Option<String> {
     before.lines().rev().find_map(|l| {
         let l = l.trim();

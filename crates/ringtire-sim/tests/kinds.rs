@@ -248,6 +248,54 @@ fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
     assert!(msg.contains("maneuver.abs.dump_slip"), "{msg}");
 }
 
+/// A negative or non-finite brake pressure is an error naming its key (the brakes would
+/// otherwise clamp it to no braking without a word).
+#[test]
+fn a_negative_brake_pressure_is_an_error() {
+    let dir = scratch("negbrake");
+    let text = std::fs::read_to_string(root().join("scenarios/straight_brake.toml"))
+        .unwrap()
+        .replace("../data/", &format!("{}/data/", root().display()));
+    assert!(text.contains("pressure_bar = 150.0"));
+    for bad in ["-150.0", "nan"] {
+        let msg = error_of(
+            &dir,
+            "neg.toml",
+            &text.replace("pressure_bar = 150.0", &format!("pressure_bar = {bad}")),
+        );
+        assert!(msg.contains("maneuver.brake.pressure_bar"), "{msg}");
+    }
+}
+
+/// An unknown key in a table whose fields depend on its `kind` (the road) names that
+/// table, not the one before it.
+#[test]
+fn an_unknown_road_key_names_the_road_table() {
+    let text = rig_scenario("").replace("angle_deg = 43.5", "angle_deg = 43.5\nbogus = 1");
+    let msg = error_of(&scratch("roadkey"), "rig.toml", &text);
+    assert!(msg.contains("in [road]") && msg.contains("bogus"), "{msg}");
+}
+
+/// A cleat higher than the .tir's ELLIPS_MAX_STEP (0.025 m) runs, with a warning that the
+/// enveloping model is outside its range; the seed's 10 mm cleat gives none.
+#[test]
+fn a_cleat_above_the_cams_range_warns() {
+    let dir = scratch("highcleat");
+    let warned = |height: &str| {
+        let path = dir.join("rig.toml");
+        let text = rig_scenario("").replace("height_m = 0.010", height);
+        std::fs::write(&path, text).unwrap();
+        let out = dir.join(format!("out{height}"));
+        let summary = run_scenario(&path, &out).unwrap();
+        summary
+            .warnings
+            .iter()
+            .any(|w| w.contains("ELLIPS_MAX_STEP = 0.025 m"))
+    };
+    assert!(warned("height_m = 0.030"));
+    assert!(!warned("height_m = 0.010"));
+}
+
 /// Every scenario shipped in `scenarios/` (what `ringtire paper` runs) runs to its end
 /// without an error and without a non-finite value; the seed's maneuvers keep the car on
 /// the road: the lane change ends within 1 m of the new lane's centre.

@@ -108,6 +108,9 @@ pub struct ContactOutput {
     pub re: f64,
     /// Loaded radius (wheel centre to effective plane) [m].
     pub rl: f64,
+    /// The loaded radius is below RIM_RADIUS + BOTTOM_OFFST of the .tir: the bottoming
+    /// spring (BOTTOM_STIFF) carries load, the rim is about to strike the road.
+    pub bottomed: bool,
 }
 
 /// Everything a tire gives back: the wrench on the rim and the contact diagnostics.

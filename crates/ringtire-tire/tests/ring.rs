@@ -503,6 +503,48 @@ fn wheel_lifted_off_the_road_carries_no_contact_force() {
         (end / 4000.0 - 1.0).abs() < 0.05,
         "back on the road: {end} N"
     );
+    // One warning, at the step where the load first vanished (the axle rises from 0.1 s).
+    let lift = rows.iter().position(|row| row[ifz] == 0.0).unwrap() as f64 * 5e-4;
+    assert_eq!(r.warnings().len(), 1, "{:?}", r.warnings());
+    let w = &r.warnings()[0];
+    assert!(
+        w.starts_with("the tire lost contact with the road at t = "),
+        "{w}"
+    );
+    let at: f64 = w["the tire lost contact with the road at t = ".len()..][..6]
+        .parse()
+        .unwrap();
+    assert!(
+        at > 0.1 && at <= lift,
+        "warned at {at} s, load 0 from {lift} s"
+    );
+}
+
+/// An axle pushed down to 5 mm below RIM_RADIUS + BOTTOM_OFFST (0.1905 + 0.01 m) bottoms
+/// the rim: the bottoming stiffness (BOTTOM_STIFF 2e6 N/m) adds its load and the rig
+/// warns once, not while the axle is above that radius.
+#[test]
+fn a_rim_pushed_onto_the_road_bottoms_with_a_warning() {
+    let mut r = rig(
+        "speed_kmh = 39.0\naxle_height_m = [[0.0, 0.2927], [0.1, 0.2927], [0.2, 0.1955], [0.3, 0.1955]]",
+    );
+    let rows = run(&mut r, 0.1, 5e-4);
+    assert!(r.warnings().is_empty(), "{:?}", r.warnings());
+    let rows_low = run(&mut r, 0.2, 5e-4);
+    assert!(
+        rows.iter()
+            .chain(&rows_low)
+            .flatten()
+            .all(|v| v.is_finite())
+    );
+    assert_eq!(r.warnings().len(), 1, "{:?}", r.warnings());
+    assert!(
+        r.warnings()[0].starts_with("the rim bottomed at t = "),
+        "{:?}",
+        r.warnings()
+    );
+    let fz = rows_low.last().unwrap()[idx(&r, "contact.fz")];
+    assert!(fz > 0.005 * 2e6, "bottomed load {fz} N");
 }
 
 #[test]

@@ -308,6 +308,18 @@ impl Maneuver {
                 Steering::LaneChange(LaneChangeFollower::new(path, *preview_s, *model, period))
             }
         };
+        let pressures: &[f64] = match &config.brake {
+            BrakeInput::None => &[],
+            BrakeInput::Step { pressure_bar, .. } => std::slice::from_ref(pressure_bar),
+            BrakeInput::Table { pressure_bar, .. } => pressure_bar,
+        };
+        if let Some(&p) = pressures.iter().find(|p| !(p.is_finite() && **p >= 0.0)) {
+            return Err(VehicleError::BadParameter {
+                key: "maneuver.brake.pressure_bar".into(),
+                value: p,
+                expected: "finite pressures >= 0 (the line pressure of the master cylinder)".into(),
+            });
+        }
         let brake = match &config.brake {
             BrakeInput::None => step_table("maneuver.brake", 0.0, 1.0, 0.0)?,
             BrakeInput::Step {

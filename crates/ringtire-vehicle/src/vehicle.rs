@@ -200,6 +200,8 @@ pub struct Vehicle<T: Tire> {
     /// and that step [s] (for the lag's linearly varying input).
     compliance_input: Option<([Vec3; 4], f64)>,
     lifted: [bool; 4],
+    /// Per wheel: the rim bottomed at the last step's start (`ContactOutput::bottomed`).
+    bottomed: [bool; 4],
     /// Whether a step already needed more than [`MAX_SUBSTEPS`] (warned once).
     substeps_capped: bool,
     warnings: Vec<String>,
@@ -555,6 +557,7 @@ impl<T: Tire> Vehicle<T> {
             spin_history: None,
             compliance_input: None,
             lifted: [false; 4],
+            bottomed: [false; 4],
             substeps_capped: false,
             warnings: Vec::new(),
             scratch: vec![0.0; n_tire + 3],
@@ -1285,6 +1288,15 @@ impl<T: Tire> Vehicle<T> {
                 ));
             }
             self.lifted[i] = off;
+            let bottomed = ev.tire[i].contact.bottomed;
+            if bottomed && !self.bottomed[i] {
+                self.warnings.push(format!(
+                    "wheel {} bottomed at t = {:.3} s (loaded radius below RIM_RADIUS + \
+                     BOTTOM_OFFST: the rim is about to strike the road)",
+                    WHEELS[i], self.sample_time
+                ));
+            }
+            self.bottomed[i] = bottomed;
         }
         let yaw = self.state.q_EB.euler_angles().2;
         let jump = yaw - self.last_yaw;

@@ -41,3 +41,32 @@ fn a_step_under_the_right_wheels_only_loads_the_right_wheels() {
     );
     assert!(max_roll > 0.05f64.to_radians(), "the body rolls");
 }
+
+/// A 10 cm kerb under the front right wheel alone, taken at 30 km/h on MF tires: the
+/// loaded radius drops below RIM_RADIUS + BOTTOM_OFFST (0.2005 m, the static one is
+/// ≈ 0.29 m), and the vehicle warns that fr bottomed, and no other wheel.
+#[test]
+fn a_kerb_under_one_wheel_bottoms_it_with_a_warning() {
+    let mut v = vehicle_at(mf_tire(), 30.0 / 3.6);
+    for _ in 0..500 {
+        let centres = v.wheel_centres();
+        let planes: [EffectivePlane; 4] = std::array::from_fn(|i| {
+            EffectivePlane::level(if i == 1 && centres[i].x > 5.0 {
+                0.10
+            } else {
+                0.0
+            })
+        });
+        v.step(0.002, &Controls::default(), &planes).unwrap();
+    }
+    let bottomed: Vec<&String> = v
+        .warnings()
+        .iter()
+        .filter(|w| w.contains("bottomed"))
+        .collect();
+    assert!(
+        bottomed.len() == 1 && bottomed[0].starts_with("wheel fr bottomed at t = "),
+        "{:?}",
+        v.warnings()
+    );
+}

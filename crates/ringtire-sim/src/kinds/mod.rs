@@ -29,6 +29,17 @@ pub fn build(scenario: &Scenario, road: RoadChoice) -> Result<Setup, SimError> {
     let mut warnings: Vec<String> = mf.warnings().iter().map(|w| format!("tire: {w}")).collect();
     let contact = road_contact(&mf, tire_section.enveloping)
         .map_err(|e| scenario.invalid("tire.tir", format!("enveloping parameters: {e}")))?;
+    if let Some(env) = contact.enveloper() {
+        let max_step = env.params().max_step;
+        if let Some(h) = road.largest_obstacle().filter(|&h| h > max_step) {
+            // The cams search the road only as far as their contour rises by max_step.
+            warnings.push(format!(
+                "road: an obstacle {h} m high (or deep) exceeds the .tir's ELLIPS_MAX_STEP \
+                 = {max_step} m, the largest step the tandem cams reach over; the effective \
+                 road plane jumps where the cams first find it"
+            ));
+        }
+    }
     if tire_section.modal_coordinates
         && (tire_section.model != TireModel::RigidRing || scenario.scenario.kind != Kind::Rig)
     {

@@ -75,7 +75,19 @@ pub struct Rig<T: Tire> {
     time: f64,
     locked: bool,
     integrator: Rk4,
+    /// What the tyre evaluations of the current step saw, and what the last step saw
+    /// (a warning marks each change from clear to off the road or bottomed).
+    seen: Cell<RoadEvents>,
+    last_seen: RoadEvents,
     warnings: Vec<String>,
+}
+
+/// Whether any tyre evaluation of a step had the tyre off the road (no load), or the rim
+/// bottomed (`ContactOutput::bottomed`).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct RoadEvents {
+    off_road: bool,
+    bottomed: bool,
 }
 
 /// The rig's right-hand side over one interval (plane path, lock flag and schedule
@@ -176,6 +188,8 @@ impl<T: Tire> Rig<T> {
             time: 0.0,
             locked: false,
             integrator: Rk4::new(n),
+            seen: Cell::new(RoadEvents::default()),
+            last_seen: RoadEvents::default(),
             warnings: Vec::new(),
         };
         rig.initialise()?;
@@ -367,20 +381,41 @@ impl<T: Tire> Rig<T> {
     /// Advance by `h` [s], in one RK4 step per interval between the schedules' rows
     /// that fall inside the step. False when the state became non-finite and was reset.
     fn advance(&mut self, h: f64) -> bool {
-        let end = self.time + h;
+        let (start, end) = (self.time, self.time + h);
         let snap = ROW_SNAP * h;
-        loop {
+        self.seen.take();
+        let finite = loop {
             // the next schedule row after the start (rows within `snap` of it count as at
             // it), from the pieces' cache
             let until = self.pieces_from(self.time + snap).1;
             let row = until < end - snap;
             if !self.interval(if row { until } else { end }) {
-                return false;
+                break false;
             }
             if !row {
-                return true;
+                break true;
             }
+        };
+        self.note_road_events(start);
+        finite
+    }
+
+    /// Warn when the step from `t` [s] took the tyre off the road or bottomed the rim
+    /// and the step before did not.
+    fn note_road_events(&mut self, t: f64) {
+        let seen = self.seen.take();
+        if seen.off_road && !self.last_seen.off_road {
+            self.warnings.push(format!(
+                "the tire lost contact with the road at t = {t:.4} s (no load)"
+            ));
         }
+        if seen.bottomed && !self.last_seen.bottomed {
+            self.warnings.push(format!(
+                "the rim bottomed at t = {t:.4} s (loaded radius below RIM_RADIUS + \
+                 BOTTOM_OFFST: the bottoming stiffness carries load)"
+            ));
+        }
+        self.last_seen = seen;
     }
 
     /// Integrate from the current time to `to` with no schedule row inside: one RK4 step,
@@ -494,9 +529,10 @@ impl<T: Tire> Rig<T> {
         if self.state.iter().all(|v| v.is_finite()) {
             return true;
         }
-        if self.warnings.is_empty() {
+        const NON_FINITE: &str = "rig state became non-finite";
+        if !self.warnings.iter().any(|w| w.starts_with(NON_FINITE)) {
             self.warnings.push(format!(
-                "rig state became non-finite near t = {:.6} s; state reset to rest",
+                "{NON_FINITE} near t = {:.6} s; state reset to rest",
                 self.time
             ));
         }
@@ -685,6 +721,11 @@ impl<T: Tire> System for RigSystem<'_, T> {
         let input = rig.input_during(d, t, y);
         let (ds, out) = rig.tire.evaluate(&T::State::unpack(&y[..n]), &input);
         rig.patch.set((out.contact.a, out.contact.b));
+        let seen = rig.seen.get();
+        rig.seen.set(RoadEvents {
+            off_road: seen.off_road || out.contact.fz <= 0.0,
+            bottomed: seen.bottomed || out.contact.bottomed,
+        });
         ds.pack(&mut dy[..n]);
         dy[n] = match rig.config.spin {
             Spin::Driven => 0.0,

@@ -568,6 +568,7 @@ impl Tire for RigidRing {
                 b,
                 re,
                 rl: h_c * inv_cos,
+                bottomed: f_bottom > 0.0,
             },
             belt_deflection: [
                 s.belt_offset.x,

@@ -88,6 +88,7 @@ impl Tire for SimpleTire {
                 b: 0.08,
                 re,
                 rl: d,
+                bottomed: false,
             },
             ..Default::default()
         };
