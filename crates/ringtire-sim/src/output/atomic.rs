@@ -10,12 +10,23 @@ use crate::error::SimError;
 pub struct Staging {
     target: PathBuf,
     temp: PathBuf,
+    /// Where the previous results wait while the new ones are renamed into place.
+    old: PathBuf,
     committed: bool,
 }
 
 impl Staging {
-    /// Start writing results that will end up in `target`.
+    /// Start writing results that will end up in `target` (a folder, or nothing yet).
     pub fn new(target: &Path) -> Result<Self, SimError> {
+        if target.exists() && !target.is_dir() {
+            return Err(SimError::io(
+                target,
+                std::io::Error::new(
+                    std::io::ErrorKind::NotADirectory,
+                    "exists and is not a folder (the results are a folder)",
+                ),
+            ));
+        }
         let name = target
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
@@ -25,7 +36,8 @@ impl Staging {
             _ => PathBuf::from("."),
         };
         std::fs::create_dir_all(&parent).map_err(|e| SimError::io(&parent, e))?;
-        let temp = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        let id = std::process::id();
+        let temp = parent.join(format!(".{name}.partial-{id}"));
         if temp.exists() {
             std::fs::remove_dir_all(&temp).map_err(|e| SimError::io(&temp, e))?;
         }
@@ -33,6 +45,7 @@ impl Staging {
         Ok(Self {
             target: target.to_path_buf(),
             temp,
+            old: parent.join(format!(".{name}.old-{id}")),
             committed: false,
         })
     }
@@ -44,7 +57,7 @@ impl Staging {
 
     /// Replace `target` (if it exists) with the completed folder.
     pub fn commit(mut self) -> Result<PathBuf, SimError> {
-        let old = self.temp.with_extension("old");
+        let old = self.old.clone();
         if self.target.exists() {
             std::fs::rename(&self.target, &old).map_err(|e| SimError::io(&self.target, e))?;
         }
@@ -116,6 +129,19 @@ mod tests {
         std::fs::write(s.path().join("new.txt"), "new").unwrap();
         s.commit().unwrap();
         assert!(target.join("new.txt").exists() && !target.join("old.txt").exists());
+        assert_eq!(std::fs::read_dir(&root).unwrap().count(), 1);
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn a_file_in_the_way_is_an_error_and_stays_as_it_was() {
+        let root = scratch("file");
+        std::fs::create_dir_all(&root).unwrap();
+        let target = root.join("out");
+        std::fs::write(&target, "a file").unwrap();
+        let msg = Staging::new(&target).unwrap_err().to_string();
+        assert!(msg.contains("is not a folder"), "{msg}");
+        assert_eq!(std::fs::read_to_string(&target).unwrap(), "a file");
         assert_eq!(std::fs::read_dir(&root).unwrap().count(), 1);
         std::fs::remove_dir_all(&root).unwrap();
     }
