@@ -8,12 +8,14 @@ mod error;
 mod geometry;
 pub mod models;
 pub mod modes;
+mod rest;
 pub mod rig;
 pub mod ring;
 pub mod tire;
 
 pub use error::TireError;
 pub use models::{MfRelaxed, MfSteady};
+pub use rest::rest_height;
 pub use rig::{Rig, RigConfig};
 pub use ring::{RigidRing, RingOverrides, RingParams};
 pub use tire::{ContactOutput, EffectivePlane, MassProperties, Tire, TireInput, TireOutput};

@@ -570,3 +570,20 @@ fn example_override_file_parses_and_builds_a_tyre() {
     assert!((tuned.params().c_bx / base.params().c_bx - 1.0).abs() < 1e-12);
     assert!(RingOverrides::from_file("../../data/ring/missing.toml".as_ref()).is_err());
 }
+
+/// The rig finds its axle height from above: the MF 6.1 sample tyre of MFeval (R0 0.394 m,
+/// rim 0.254 m) carries 4000 N at its equilibrium, though its static state with the wheel
+/// centre on the road (where a search from below started) carries nothing.
+#[test]
+fn the_rig_finds_the_axle_height_of_a_large_tyre() {
+    let mf = MagicFormula::from_file("../../data/tir/MagicFormula61_Paramerters.tir".as_ref())
+        .expect("MF 6.1 sample tir parses");
+    let tire = RigidRing::new(mf, &RingOverrides::default()).expect("ring parameters");
+    let cfg: RigConfig = toml::from_str("speed_kmh = 39.0\nfz_n = 4000.0").unwrap();
+    let rig = Rig::new(tire, cfg, EffectivePlane::level(0.0)).expect("rig at 4000 N");
+    // the hub's load: the contact's less the belt's weight
+    let fz = rig.output().f_hub_E.z;
+    assert!((fz / 4000.0 - 1.0).abs() < 1e-6, "{fz} N");
+    let z = rig.wheel_centre().z;
+    assert!(z > 0.254 && z < 0.394, "axle at {z} m");
+}

@@ -603,22 +603,12 @@ impl<T: Tire> Vehicle<T> {
                     let state = self.tire.initial_state(&input);
                     self.tire.evaluate(&state, &input).1.contact.fz
                 };
-                let (mut lo, mut hi) = (0.05, 1.5);
-                if fz(lo) < wheel_load[i] {
-                    return Err(VehicleError::NoEquilibrium(format!(
+                h = ringtire_tire::rest_height(fz, wheel_load[i], 1.5).ok_or_else(|| {
+                    VehicleError::NoEquilibrium(format!(
                         "tire {} cannot carry {:.0} N",
                         WHEELS[i], wheel_load[i]
-                    )));
-                }
-                for _ in 0..60 {
-                    let mid = 0.5 * (lo + hi);
-                    if fz(mid) > wheel_load[i] {
-                        lo = mid
-                    } else {
-                        hi = mid
-                    }
-                }
-                h = 0.5 * (lo + hi);
+                    ))
+                })?;
                 let input = input_at(h, omega);
                 let out = self
                     .tire

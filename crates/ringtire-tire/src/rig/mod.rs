@@ -276,30 +276,22 @@ impl<T: Tire> Rig<T> {
         Ok(())
     }
 
+    /// The axle height at which the tyre at rest carries `fz` [N] at spin `omega`.
     fn height_for_load(&self, fz: f64, omega: f64) -> Result<f64, TireError> {
+        const TOP: f64 = 2.0;
         let ground = self.plane.at(self.time).p_ER_E.z;
-        let (mut lo, mut hi) = (ground, ground + 2.0);
-        if self.static_load(hi, omega) > fz {
-            return Err(TireError::Config {
-                key: "rig.fz_n".into(),
-                message: "the tyre carries more than this load even 2 m above the road".into(),
-            });
+        let err = |message: String| TireError::Config {
+            key: "rig.fz_n".into(),
+            message,
+        };
+        if self.static_load(ground + TOP, omega) > fz {
+            return Err(err(
+                "the tyre carries more than this load even 2 m above the road".into(),
+            ));
         }
-        if self.static_load(lo, omega) < fz {
-            return Err(TireError::Config {
-                key: "rig.fz_n".into(),
-                message: format!("the tyre cannot carry {fz} N"),
-            });
-        }
-        for _ in 0..80 {
-            let mid = 0.5 * (lo + hi);
-            if self.static_load(mid, omega) > fz {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        Ok(0.5 * (lo + hi))
+        crate::rest_height(|h| self.static_load(ground + h, omega), fz, TOP)
+            .map(|h| ground + h)
+            .ok_or_else(|| err(format!("the tyre cannot carry {fz} N")))
     }
 
     /// The tyre input and the rig's prescribed quantities at the current state.
