@@ -249,7 +249,8 @@ fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
 }
 
 /// A negative or non-finite brake pressure is an error naming its key (the brakes would
-/// otherwise clamp it to no braking without a word).
+/// otherwise clamp it to no braking without a word); so is a negative target speed (the
+/// controller would stop the car and hold it).
 #[test]
 fn a_negative_brake_pressure_is_an_error() {
     let dir = scratch("negbrake");
@@ -265,6 +266,16 @@ fn a_negative_brake_pressure_is_an_error() {
         );
         assert!(msg.contains("maneuver.brake.pressure_bar"), "{msg}");
     }
+    // nor can the speed controller drive backwards: the gearbox has no reverse
+    let msg = error_of(
+        &dir,
+        "reverse.toml",
+        &text.replace(
+            "speed = { kind = \"hold\" }",
+            "speed = { kind = \"target\", speed_kmh = -5.0 }",
+        ),
+    );
+    assert!(msg.contains("maneuver.speed.speed_kmh"), "{msg}");
 }
 
 /// An unknown key in a table whose fields depend on its `kind` (the road) names that

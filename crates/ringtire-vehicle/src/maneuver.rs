@@ -344,6 +344,26 @@ impl Maneuver {
                 expected: expected.into(),
             });
         }
+        // The driveline has no reverse gear: the controller can only drive forwards.
+        let speeds: &[(&str, f64)] = match &config.speed {
+            SpeedInput::None | SpeedInput::Hold => &[],
+            SpeedInput::Target { speed_kmh } => &[("speed_kmh", *speed_kmh)],
+            SpeedInput::Ramp {
+                accel_mps2,
+                max_speed_kmh,
+            } => &[
+                ("accel_mps2", *accel_mps2),
+                ("max_speed_kmh", *max_speed_kmh),
+            ],
+        };
+        if let Some(&(key, value)) = speeds.iter().find(|(_, v)| !(v.is_finite() && *v >= 0.0)) {
+            return Err(VehicleError::BadParameter {
+                key: format!("maneuver.speed.{key}"),
+                value,
+                expected: "finite, and a speed >= 0 (the six-speed automatic has no reverse)"
+                    .into(),
+            });
+        }
         Ok(Self {
             steering,
             brake,
