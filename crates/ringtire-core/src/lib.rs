@@ -8,11 +8,13 @@
 
 pub mod atomic_file;
 pub mod channel;
+pub mod events;
 pub mod ode;
 pub mod stopwatch;
 pub mod units;
 
 pub use channel::Channel;
+pub use events::EventLog;
 pub use ode::{AdaptiveError, DormandPrince45, OdeState, Rk4, System};
 pub use stopwatch::Stopwatch;
 

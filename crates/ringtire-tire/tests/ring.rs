@@ -539,7 +539,9 @@ fn a_rim_pushed_onto_the_road_bottoms_with_a_warning() {
     );
     assert_eq!(r.warnings().len(), 1, "{:?}", r.warnings());
     assert!(
-        r.warnings()[0].starts_with("the rim bottomed at t = "),
+        r.warnings()[0].starts_with(
+            "the rim bottomed (loaded radius below RIM_RADIUS + BOTTOM_OFFST) at t = "
+        ),
         "{:?}",
         r.warnings()
     );

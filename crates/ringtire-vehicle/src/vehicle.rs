@@ -38,7 +38,7 @@ use crate::steering::{overall_ratio, road_wheel_angles};
 use crate::suspension::{anti_roll_bar, elastic_force, kinematics, spring_preload};
 use nalgebra::{SMatrix, SVector, UnitQuaternion};
 use ringtire_control::Measurements;
-use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
+use ringtire_core::{Channel, EventLog, OdeState, Rk4, Rot3, System, Vec3};
 use ringtire_road::Road;
 use ringtire_tire::envelope::{PlanePath, RoadContact, WheelPose};
 use ringtire_tire::{EffectivePlane, Tire, TireInput, TireOutput};
@@ -202,6 +202,9 @@ pub struct Vehicle<T: Tire> {
     lifted: [bool; 4],
     /// Per wheel: the rim bottomed at the last step's start (`ContactOutput::bottomed`).
     bottomed: [bool; 4],
+    /// Per wheel: the times it left the ground, and its rim bottomed.
+    lift_offs: [EventLog; 4],
+    bottomings: [EventLog; 4],
     /// Whether a step already needed more than [`MAX_SUBSTEPS`] (warned once).
     substeps_capped: bool,
     warnings: Vec<String>,
@@ -558,6 +561,8 @@ impl<T: Tire> Vehicle<T> {
             compliance_input: None,
             lifted: [false; 4],
             bottomed: [false; 4],
+            lift_offs: [EventLog::default(); 4],
+            bottomings: [EventLog::default(); 4],
             substeps_capped: false,
             warnings: Vec::new(),
             scratch: vec![0.0; n_tire + 3],
@@ -1272,19 +1277,12 @@ impl<T: Tire> Vehicle<T> {
         for i in 0..4 {
             let off = ev.tire[i].contact.fz <= 0.0;
             if off && !self.lifted[i] {
-                self.warnings.push(format!(
-                    "wheel {} left the ground at t = {:.3} s",
-                    WHEELS[i], self.sample_time
-                ));
+                self.lift_offs[i].record(self.sample_time);
             }
             self.lifted[i] = off;
             let bottomed = ev.tire[i].contact.bottomed;
             if bottomed && !self.bottomed[i] {
-                self.warnings.push(format!(
-                    "wheel {} bottomed at t = {:.3} s (loaded radius below RIM_RADIUS + \
-                     BOTTOM_OFFST: the rim is about to strike the road)",
-                    WHEELS[i], self.sample_time
-                ));
+                self.bottomings[i].record(self.sample_time);
             }
             self.bottomed[i] = bottomed;
         }
@@ -1533,9 +1531,23 @@ impl<T: Tire> Vehicle<T> {
         self.gearbox.gear + 1
     }
 
-    /// Warnings collected during the run (wheel lift-off, …).
-    pub fn warnings(&self) -> &[String] {
-        &self.warnings
+    /// Warnings of the run: those collected as they arose, then per wheel its lift-offs and
+    /// bottomings (each kind one line: when first and last, how often).
+    pub fn warnings(&self) -> Vec<String> {
+        let events = (0..4).flat_map(|i| {
+            [
+                self.lift_offs[i].message(&format!("wheel {} left the ground", WHEELS[i])),
+                self.bottomings[i].message(&format!(
+                    "wheel {} bottomed (loaded radius below RIM_RADIUS + BOTTOM_OFFST)",
+                    WHEELS[i]
+                )),
+            ]
+        });
+        self.warnings
+            .iter()
+            .cloned()
+            .chain(events.flatten())
+            .collect()
     }
 
     /// Wheel-centre positions in E [m], FL, FR, RL, RR (where the road planes are needed).

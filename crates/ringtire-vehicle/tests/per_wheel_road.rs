@@ -59,14 +59,40 @@ fn a_kerb_under_one_wheel_bottoms_it_with_a_warning() {
         });
         v.step(0.002, &Controls::default(), &planes).unwrap();
     }
-    let bottomed: Vec<&String> = v
-        .warnings()
+    let warnings = v.warnings();
+    let bottomed: Vec<&String> = warnings.iter().filter(|w| w.contains("bottomed")).collect();
+    assert!(
+        bottomed.len() == 1
+            && bottomed[0].starts_with(
+                "wheel fr bottomed (loaded radius below RIM_RADIUS + BOTTOM_OFFST) at t = "
+            ),
+        "{warnings:?}"
+    );
+}
+
+/// A wheel that leaves the ground again and again (a 5 cm washboard under FR at 30 km/h)
+/// is told in one warning: how often, first and last.
+#[test]
+fn repeated_lift_offs_are_one_warning() {
+    let mut v = vehicle_at(mf_tire(), 30.0 / 3.6);
+    for _ in 0..1000 {
+        let centres = v.wheel_centres();
+        let planes: [EffectivePlane; 4] = std::array::from_fn(|i| {
+            let x = centres[i].x;
+            let bump = i == 1 && x > 5.0 && (x * 4.0).fract() < 0.5;
+            EffectivePlane::level(if bump { 0.05 } else { 0.0 })
+        });
+        v.step(0.002, &Controls::default(), &planes).unwrap();
+    }
+    let warnings = v.warnings();
+    let lift: Vec<&String> = warnings
         .iter()
-        .filter(|w| w.contains("bottomed"))
+        .filter(|w| w.contains("left the ground"))
         .collect();
     assert!(
-        bottomed.len() == 1 && bottomed[0].starts_with("wheel fr bottomed at t = "),
-        "{:?}",
-        v.warnings()
+        lift.len() == 1
+            && lift[0].starts_with("wheel fr left the ground ")
+            && lift[0].contains(" times, first at t = "),
+        "{warnings:?}"
     );
 }

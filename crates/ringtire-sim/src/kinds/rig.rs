@@ -98,8 +98,8 @@ impl<T: Tire> Experiment for RigExperiment<T> {
     fn warnings(&self) -> Vec<String> {
         self.warnings
             .iter()
-            .chain(self.rig.warnings())
             .cloned()
+            .chain(self.rig.warnings())
             .collect()
     }
 }

@@ -106,8 +106,8 @@ impl<T: Tire> Experiment for VehicleExperiment<T> {
     fn warnings(&self) -> Vec<String> {
         self.warnings
             .iter()
-            .chain(self.vehicle.warnings())
             .cloned()
+            .chain(self.vehicle.warnings())
             .collect()
     }
 }

@@ -26,7 +26,7 @@ mod config;
 use std::cell::Cell;
 use std::f64::consts::TAU;
 
-use ringtire_core::{Channel, OdeState, Rk4, Rot3, System, Vec3};
+use ringtire_core::{Channel, EventLog, OdeState, Rk4, Rot3, System, Vec3};
 use ringtire_road::Road;
 
 pub(crate) use bench::bench_mf;
@@ -76,9 +76,11 @@ pub struct Rig<T: Tire> {
     locked: bool,
     integrator: Rk4,
     /// What the tyre evaluations of the current step saw, and what the last step saw
-    /// (a warning marks each change from clear to off the road or bottomed).
+    /// (each change from clear to off the road or bottomed is an event).
     seen: Cell<RoadEvents>,
     last_seen: RoadEvents,
+    lift_offs: EventLog,
+    bottomings: EventLog,
     warnings: Vec<String>,
 }
 
@@ -190,6 +192,8 @@ impl<T: Tire> Rig<T> {
             integrator: Rk4::new(n),
             seen: Cell::new(RoadEvents::default()),
             last_seen: RoadEvents::default(),
+            lift_offs: EventLog::default(),
+            bottomings: EventLog::default(),
             warnings: Vec::new(),
         };
         rig.initialise()?;
@@ -392,20 +396,15 @@ impl<T: Tire> Rig<T> {
         finite
     }
 
-    /// Warn when the step from `t` [s] took the tyre off the road or bottomed the rim
-    /// and the step before did not.
+    /// Record an event when the step from `t` [s] took the tyre off the road or bottomed
+    /// the rim and the step before did not.
     fn note_road_events(&mut self, t: f64) {
         let seen = self.seen.take();
         if seen.off_road && !self.last_seen.off_road {
-            self.warnings.push(format!(
-                "the tire lost contact with the road at t = {t:.4} s (no load)"
-            ));
+            self.lift_offs.record(t);
         }
         if seen.bottomed && !self.last_seen.bottomed {
-            self.warnings.push(format!(
-                "the rim bottomed at t = {t:.4} s (loaded radius below RIM_RADIUS + \
-                 BOTTOM_OFFST: the bottoming stiffness carries load)"
-            ));
+            self.bottomings.record(t);
         }
         self.last_seen = seen;
     }
@@ -585,9 +584,20 @@ impl<T: Tire> Rig<T> {
         self.tire.evaluate(&self.tire_state(), &input).1
     }
 
-    /// Warnings collected so far (recorded in the results, never printed).
-    pub fn warnings(&self) -> &[String] {
-        &self.warnings
+    /// Warnings so far (recorded in the results, never printed): those collected as they
+    /// arose, then the lift-offs and bottomings (each kind one line: first, last, how often).
+    pub fn warnings(&self) -> Vec<String> {
+        let events = [
+            self.lift_offs
+                .message("the tire lost contact with the road"),
+            self.bottomings
+                .message("the rim bottomed (loaded radius below RIM_RADIUS + BOTTOM_OFFST)"),
+        ];
+        self.warnings
+            .iter()
+            .cloned()
+            .chain(events.into_iter().flatten())
+            .collect()
     }
 
     /// The packed state and its derivative function, for linearisation: the tyre's state
