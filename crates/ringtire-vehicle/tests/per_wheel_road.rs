@@ -42,31 +42,39 @@ fn a_step_under_the_right_wheels_only_loads_the_right_wheels() {
     assert!(max_roll > 0.05f64.to_radians(), "the body rolls");
 }
 
+/// `steps` 2 ms steps of the MF-tired car from 30 km/h, the road under wheel i at
+/// `height(i, x)` [m] where its centre is at x; the warnings of the run, and those that
+/// contain `about`.
+fn warnings_on(
+    steps: usize,
+    height: impl Fn(usize, f64) -> f64,
+    about: &str,
+) -> (Vec<String>, Vec<String>) {
+    let mut v = vehicle_at(mf_tire(), 30.0 / 3.6);
+    for _ in 0..steps {
+        let centres = v.wheel_centres();
+        let planes: [EffectivePlane; 4] =
+            std::array::from_fn(|i| EffectivePlane::level(height(i, centres[i].x)));
+        v.step(0.002, &Controls::default(), &planes).unwrap();
+    }
+    let all = v.warnings();
+    let some = all.iter().filter(|w| w.contains(about)).cloned().collect();
+    (all, some)
+}
+
 /// A 10 cm kerb under the front right wheel alone, taken at 30 km/h on MF tires: the
 /// loaded radius drops below RIM_RADIUS + BOTTOM_OFFST (0.2005 m, the static one is
 /// ≈ 0.29 m), and the vehicle warns that fr bottomed, and no other wheel.
 #[test]
 fn a_kerb_under_one_wheel_bottoms_it_with_a_warning() {
-    let mut v = vehicle_at(mf_tire(), 30.0 / 3.6);
-    for _ in 0..500 {
-        let centres = v.wheel_centres();
-        let planes: [EffectivePlane; 4] = std::array::from_fn(|i| {
-            EffectivePlane::level(if i == 1 && centres[i].x > 5.0 {
-                0.10
-            } else {
-                0.0
-            })
-        });
-        v.step(0.002, &Controls::default(), &planes).unwrap();
-    }
-    let warnings = v.warnings();
-    let bottomed: Vec<&String> = warnings.iter().filter(|w| w.contains("bottomed")).collect();
+    let kerb = |i: usize, x: f64| if i == 1 && x > 5.0 { 0.10 } else { 0.0 };
+    let (all, bottomed) = warnings_on(500, kerb, "bottomed");
     assert!(
         bottomed.len() == 1
             && bottomed[0].starts_with(
                 "wheel fr bottomed (loaded radius below RIM_RADIUS + BOTTOM_OFFST) at t = "
             ),
-        "{warnings:?}"
+        "{all:?}"
     );
 }
 
@@ -74,25 +82,18 @@ fn a_kerb_under_one_wheel_bottoms_it_with_a_warning() {
 /// is told in one warning: how often, first and last.
 #[test]
 fn repeated_lift_offs_are_one_warning() {
-    let mut v = vehicle_at(mf_tire(), 30.0 / 3.6);
-    for _ in 0..1000 {
-        let centres = v.wheel_centres();
-        let planes: [EffectivePlane; 4] = std::array::from_fn(|i| {
-            let x = centres[i].x;
-            let bump = i == 1 && x > 5.0 && (x * 4.0).fract() < 0.5;
-            EffectivePlane::level(if bump { 0.05 } else { 0.0 })
-        });
-        v.step(0.002, &Controls::default(), &planes).unwrap();
-    }
-    let warnings = v.warnings();
-    let lift: Vec<&String> = warnings
-        .iter()
-        .filter(|w| w.contains("left the ground"))
-        .collect();
+    let washboard = |i: usize, x: f64| {
+        if i == 1 && x > 5.0 && (x * 4.0).fract() < 0.5 {
+            0.05
+        } else {
+            0.0
+        }
+    };
+    let (all, lift) = warnings_on(1000, washboard, "left the ground");
     assert!(
         lift.len() == 1
             && lift[0].starts_with("wheel fr left the ground ")
             && lift[0].contains(" times, first at t = "),
-        "{warnings:?}"
+        "{all:?}"
     );
 }
