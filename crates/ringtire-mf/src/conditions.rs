@@ -201,42 +201,27 @@ impl Conditions {
         if vx < 0.0 {
             s.phit = -s.phit;
         }
-        let (alpha, alpha_flags) = limited_alpha(c, input.alpha, vx);
-        s.alpha = alpha;
-        flags |= alpha_flags;
-        let clamp = |v: &mut f64, lo: f64, hi: f64, f_lo: u16, f_hi: u16, flags: &mut u16| {
-            if *v < lo {
-                *v = lo;
-                *flags |= f_lo;
-            } else if *v > hi {
-                *v = hi;
-                *flags |= f_hi;
-            }
+        let mut limit = |(limited, flag): (f64, u16)| {
+            flags |= flag;
+            limited
         };
-        clamp(
-            &mut s.gamma,
-            c.inclination_range.cammin,
-            c.inclination_range.cammax,
-            LimitFlags::GAMMA_LOW,
-            LimitFlags::GAMMA_HIGH,
-            &mut flags,
-        );
-        clamp(
-            &mut s.p,
-            c.pressure_range.presmin,
-            c.pressure_range.presmax,
-            LimitFlags::P_LOW,
-            LimitFlags::P_HIGH,
-            &mut flags,
-        );
-        clamp(
-            &mut s.kappa,
-            c.long_slip_range.kpumin,
-            c.long_slip_range.kpumax,
-            LimitFlags::KAPPA_LOW,
-            LimitFlags::KAPPA_HIGH,
-            &mut flags,
-        );
+        s.alpha = limit(limited_alpha(c, input.alpha, vx));
+        let (incl, pres, slip) = (&c.inclination_range, &c.pressure_range, &c.long_slip_range);
+        s.gamma = limit(clamped(
+            s.gamma,
+            (incl.cammin, incl.cammax),
+            (LimitFlags::GAMMA_LOW, LimitFlags::GAMMA_HIGH),
+        ));
+        s.p = limit(clamped(
+            s.p,
+            (pres.presmin, pres.presmax),
+            (LimitFlags::P_LOW, LimitFlags::P_HIGH),
+        ));
+        s.kappa = limit(clamped(
+            s.kappa,
+            (slip.kpumin, slip.kpumax),
+            (LimitFlags::KAPPA_LOW, LimitFlags::KAPPA_HIGH),
+        ));
         if s.fz > c.load_range.fzmax {
             s.fz = c.load_range.fzmax;
             flags |= LimitFlags::FZ_HIGH;
@@ -249,22 +234,25 @@ impl Conditions {
         s.flags = LimitFlags(flags);
         s
     }
+}
 
-    /// The slip angle `alpha` [rad] at speed `vx` [m/s] as [`Self::new`] limits it.
-    #[inline(always)]
-    pub fn alpha(params: &MfParams, alpha: f64, vx: f64, limits: bool) -> f64 {
-        if limits {
-            limited_alpha(&params.c, alpha, vx).0
-        } else {
-            alpha
-        }
+/// `v` clamped to `[lo, hi]`, with the flag of the bound it was clamped to (0 within;
+/// NaN stays NaN): `flags` are the (below, above) pair.
+#[inline(always)]
+fn clamped(v: f64, (lo, hi): (f64, f64), flags: (u16, u16)) -> (f64, u16) {
+    if v < lo {
+        (lo, flags.0)
+    } else if v > hi {
+        (hi, flags.1)
+    } else {
+        (v, 0)
     }
 }
 
 /// α reduced below VXLOW with the slip speed, then clamped to [ALPMIN, ALPMAX] (MFeval
 /// `parseInputs`), with the flag of the clamp.
 #[inline(always)]
-fn limited_alpha(c: &Coefficients, alpha: f64, vx: f64) -> (f64, u16) {
+pub(crate) fn limited_alpha(c: &Coefficients, alpha: f64, vx: f64) -> (f64, u16) {
     let vxlow = c.model.vxlow;
     let mut limited = alpha;
     if vx.abs() < vxlow {
@@ -273,12 +261,10 @@ fn limited_alpha(c: &Coefficients, alpha: f64, vx: f64) -> (f64, u16) {
             limited *= speed_sum / vxlow;
         }
     }
-    let (lo, hi) = (c.slip_angle_range.alpmin, c.slip_angle_range.alpmax);
-    if limited < lo {
-        (lo, LimitFlags::ALPHA_LOW)
-    } else if limited > hi {
-        (hi, LimitFlags::ALPHA_HIGH)
-    } else {
-        (limited, 0)
-    }
+    let range = &c.slip_angle_range;
+    clamped(
+        limited,
+        (range.alpmin, range.alpmax),
+        (LimitFlags::ALPHA_LOW, LimitFlags::ALPHA_HIGH),
+    )
 }

@@ -6,7 +6,7 @@ use std::path::Path;
 use crate::aligning::{self, Aligning, MzInputs};
 use crate::carcass::{self, CarcassStiffness};
 use crate::common::{Common, Zeta, curve_values};
-use crate::conditions::{Conditions, LimitFlags, MfInput};
+use crate::conditions::{Conditions, LimitFlags, MfInput, limited_alpha};
 use crate::error::{TirError, TirWarning};
 use crate::overturning::Overturning;
 use crate::params::{MfParams, MfVersion};
@@ -239,7 +239,11 @@ impl MagicFormula {
             return (self.forces(input), Trail { t: g.t, mzr: g.mzr });
         }
         let s = Conditions::new(&self.params, input, self.options.limits);
-        let alpha_t = Conditions::alpha(&self.params, alpha_trail, input.vx, self.options.limits);
+        let alpha_t = if self.options.limits {
+            limited_alpha(&self.params.c, alpha_trail, input.vx).0
+        } else {
+            alpha_trail
+        };
         self.forces_at(&s, 0.0, Some(alpha_t))
     }
 
