@@ -290,12 +290,12 @@ impl<T: Tire> Rig<T> {
         };
         if self.static_load(ground + TOP, omega) > fz {
             return Err(err(
-                "the tyre carries more than this load even 2 m above the road".into(),
+                "the tire carries more than this load even 2 m above the road".into(),
             ));
         }
         crate::rest_height(|h| self.static_load(ground + h, omega), fz, TOP)
             .map(|h| ground + h)
-            .ok_or_else(|| err(format!("the tyre cannot carry {fz} N")))
+            .ok_or_else(|| err(format!("the tire cannot carry {fz} N")))
     }
 
     /// The tyre input and the rig's prescribed quantities at the current state.
