@@ -157,7 +157,7 @@ impl Table {
     }
 
     /// Value and slope (y, dy/dx) at `x`.
-    #[inline]
+    #[inline(always)]
     pub fn eval(&self, x: f64) -> (f64, f64) {
         let [lo, hi] = self.ends;
         if x <= lo[0] {
