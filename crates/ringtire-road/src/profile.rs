@@ -168,7 +168,9 @@ impl Road for TrackProfile {
         self.height_at(x, y)
     }
 
-    /// The same heights as [`TrackProfile::height`], in one loop (no call per point).
+    /// The same heights as [`TrackProfile::height`], in one loop (no call per point). The
+    /// trait's default, the same loop over `height`, was measured to call it per point:
+    /// +5.3 k instructions per step of the ring vehicle on the rough road.
     fn heights(&self, xy: &[(f64, f64)], z: &mut [f64]) {
         for (zi, &(x, y)) in z.iter_mut().zip(xy) {
             *zi = self.height_at(x, y);
