@@ -55,7 +55,7 @@ use nalgebra::Unit;
 use ringtire_core::{Rot3, Vec3};
 use ringtire_road::Road;
 use wide::f64x2;
-use window::Window;
+use window::{Mirrored, Window};
 
 /// Cam rows per SIMD block of the sample and fine windows.
 const LANES: usize = 2;
@@ -144,7 +144,7 @@ pub struct Enveloper {
     /// Least-squares curvature weights along the length.
     parabola_weights: Vec<f64>,
     /// Road samples per row, in row blocks (padding lanes 0).
-    samples: Window<Block>,
+    samples: Mirrored<Block>,
     /// Per sample index: the common value of its rows if every row's sample is the same,
     /// else NaN.
     sample_level: Window,
@@ -198,7 +198,7 @@ impl Enveloper {
         let sample_span = fine_span / FINE_PER_SAMPLE + 4;
         let nw = params.n_width;
         let blocks = nw.div_ceil(LANES);
-        let samples = Window::mirrored(sample_span, blocks);
+        let samples = Mirrored::new(sample_span, blocks);
         let batch = samples.capacity() * nw;
         let mut env = Self {
             params,
@@ -673,7 +673,7 @@ struct RowChunk {
     blocks: std::ops::Range<usize>,
     /// The samples of its rows linearly interpolated to the fine grid, one block per
     /// row pair (padding 0), mirrored.
-    fine: Window<Block>,
+    fine: Mirrored<Block>,
     /// The search of its block count.
     scan: Scan,
 }
@@ -690,7 +690,7 @@ impl RowChunk {
             _ => scan::<CHUNK>,
         };
         Self {
-            fine: Window::mirrored(fine_span, blocks.len()),
+            fine: Mirrored::new(fine_span, blocks.len()),
             blocks,
             scan,
         }

@@ -3,46 +3,43 @@
 //! The enveloper keeps its road samples, their fine interpolation and the cam-height
 //! nodes in windows like this, indexed by position along the wheel's path (the samples
 //! and fine points as blocks of rows, one SIMD vector each). As the wheel advances only
-//! the slots entering the window are computed; nothing is allocated. A mirrored window
-//! stores every slot twice, `capacity` slots apart, so that each run of consecutive
-//! indices is contiguous (the cam search walks it without index arithmetic).
+//! the slots entering the window are computed; nothing is allocated. A [`Mirrored`]
+//! window stores every slot twice, `capacity` slots apart, so that each run of
+//! consecutive indices is contiguous (the cam search walks it without index arithmetic);
+//! a [`Window`] stores it once and is filled slot by slot.
 
 use std::ops::Range;
 
-/// Ring buffer over the index range `[lo, hi)`.
+/// Ring buffer over the index range `[lo, hi)`; `MIRRORED`: every slot is also stored
+/// `capacity` slots later.
 #[derive(Debug, Clone)]
-pub(crate) struct Window<T = f64> {
+pub(crate) struct Ring<T, const MIRRORED: bool> {
     lo: i64,
     hi: i64,
     mask: usize,
     width: usize,
-    /// Whether every slot is also stored `capacity` slots later.
-    mirrored: bool,
     data: Vec<T>,
 }
 
-impl<T: Copy + Default> Window<T> {
+/// A window filled slot by slot ([`Window::slot_mut`]) and read value by value.
+pub(crate) type Window<T = f64> = Ring<T, false>;
+
+/// A window whose every range is one contiguous slice ([`Mirrored::run`]), filled with
+/// [`Mirrored::set`].
+pub(crate) type Mirrored<T> = Ring<T, true>;
+
+impl<T: Copy + Default, const MIRRORED: bool> Ring<T, MIRRORED> {
     /// A window holding at least `capacity` consecutive indices of `width` values each.
     pub(crate) fn new(capacity: usize, width: usize) -> Self {
         let cap = capacity.next_power_of_two();
+        let copies = if MIRRORED { 2 } else { 1 };
         Self {
             lo: 0,
             hi: 0,
             mask: cap - 1,
             width,
-            mirrored: false,
-            data: vec![T::default(); cap * width],
+            data: vec![T::default(); copies * cap * width],
         }
-    }
-
-    /// A window like [`Window::new`] whose slots are also stored `capacity()` slots
-    /// later, so that every range of the window is one contiguous [`Window::run`]; its
-    /// slots are filled with [`Window::set`].
-    pub(crate) fn mirrored(capacity: usize, width: usize) -> Self {
-        let mut window = Self::new(capacity, width);
-        window.mirrored = true;
-        window.data.extend_from_within(..);
-        window
     }
 
     /// Number of indices the window can hold.
@@ -60,48 +57,6 @@ impl<T: Copy + Default> Window<T> {
     fn offset(&self, index: i64) -> usize {
         // two's-complement wrap of negative indices is intended: the mask keeps the slot
         (index as usize & self.mask) * self.width
-    }
-
-    /// The values at `index`, to fill it (not in a mirrored window).
-    #[inline]
-    pub(crate) fn slot_mut(&mut self, index: i64) -> &mut [T] {
-        debug_assert!(!self.mirrored);
-        let o = self.offset(index);
-        let w = self.width;
-        &mut self.data[o..o + w]
-    }
-
-    /// Value `j` at `index`.
-    #[inline]
-    pub(crate) fn get(&self, index: i64, j: usize) -> T {
-        debug_assert!((self.lo..self.hi).contains(&index));
-        self.data[self.offset(index) + j]
-    }
-
-    /// Store `values` (`width` of them) at `index` of a mirrored window, in both copies.
-    #[inline]
-    pub(crate) fn set(&mut self, index: i64, values: impl Iterator<Item = T>) {
-        debug_assert!(self.mirrored);
-        let o = self.offset(index);
-        let w = self.width;
-        let twin = self.capacity() * w;
-        let (first, second) = self.data.split_at_mut(twin);
-        for ((a, b), v) in first[o..o + w]
-            .iter_mut()
-            .zip(&mut second[o..o + w])
-            .zip(values)
-        {
-            (*a, *b) = (v, v);
-        }
-    }
-
-    /// The slots of `range` (within a mirrored window) one after the other, `width`
-    /// values each.
-    #[inline]
-    pub(crate) fn run(&self, range: Range<i64>) -> &[T] {
-        debug_assert!(self.mirrored && self.lo <= range.start && range.end <= self.hi);
-        let o = self.offset(range.start);
-        &self.data[o..o + (range.end - range.start) as usize * self.width]
     }
 
     /// Make the window cover `need` (at most `capacity()` long), dropping slots on the
@@ -126,6 +81,49 @@ impl<T: Copy + Default> Window<T> {
             self.lo = self.lo.max(self.hi - cap);
         }
         fill
+    }
+}
+
+impl<T: Copy + Default> Window<T> {
+    /// The values at `index`, to fill it.
+    #[inline]
+    pub(crate) fn slot_mut(&mut self, index: i64) -> &mut [T] {
+        let o = self.offset(index);
+        let w = self.width;
+        &mut self.data[o..o + w]
+    }
+
+    /// Value `j` at `index`.
+    #[inline]
+    pub(crate) fn get(&self, index: i64, j: usize) -> T {
+        debug_assert!((self.lo..self.hi).contains(&index));
+        self.data[self.offset(index) + j]
+    }
+}
+
+impl<T: Copy + Default> Mirrored<T> {
+    /// Store `values` (`width` of them) at `index`, in both copies.
+    #[inline]
+    pub(crate) fn set(&mut self, index: i64, values: impl Iterator<Item = T>) {
+        let o = self.offset(index);
+        let w = self.width;
+        let twin = self.capacity() * w;
+        let (first, second) = self.data.split_at_mut(twin);
+        for ((a, b), v) in first[o..o + w]
+            .iter_mut()
+            .zip(&mut second[o..o + w])
+            .zip(values)
+        {
+            (*a, *b) = (v, v);
+        }
+    }
+
+    /// The slots of `range` (within the window) one after the other, `width` values each.
+    #[inline]
+    pub(crate) fn run(&self, range: Range<i64>) -> &[T] {
+        debug_assert!(self.lo <= range.start && range.end <= self.hi);
+        let o = self.offset(range.start);
+        &self.data[o..o + (range.end - range.start) as usize * self.width]
     }
 }
 
@@ -154,7 +152,7 @@ mod tests {
 
     #[test]
     fn a_mirrored_run_is_contiguous_over_the_wrap() {
-        let mut w = Window::<f64>::mirrored(4, 2);
+        let mut w = Mirrored::<f64>::new(4, 2);
         for range in w.cover(0..4) {
             for i in range {
                 w.set(i, [i as f64, -(i as f64)].into_iter());
