@@ -12,9 +12,6 @@ use crate::error::VehicleError;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
     x: Vec<f64>,
-    y: Vec<f64>,
-    /// Node slopes dy/dx from the Fritsch–Carlson rule.
-    slope: Vec<f64>,
     /// Per interval i, [x_i, y_i, c₁, c₂, c₃] of the cubic y = y_i + d (c₁ + d (c₂ + d c₃))
     /// in d = x − x_i: the Hermite form expanded once at construction, with its node, so
     /// that a lookup reads one record.
@@ -55,73 +52,38 @@ impl Table {
         if x.windows(2).any(|w| w[1] <= w[0]) {
             return Err(bad("x must be strictly increasing"));
         }
+        let slope = node_slopes(&x, &y, linear);
         let n = x.len();
-        let secant: Vec<f64> = (0..n - 1)
-            .map(|i| (y[i + 1] - y[i]) / (x[i + 1] - x[i]))
-            .collect();
-        let mut slope = vec![0.0; n];
-        slope[0] = secant[0];
-        slope[n - 1] = secant[n - 2];
-        for i in 1..n - 1 {
-            let (d0, d1) = (secant[i - 1], secant[i]);
-            slope[i] = if d0 * d1 <= 0.0 {
-                0.0
-            } else {
-                // Weighted harmonic mean [Fritsch & Carlson 1980; Fritsch & Butland 1984].
-                let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
-                let (w0, w1) = (2.0 * h1 + h0, h1 + 2.0 * h0);
-                (w0 + w1) / (w0 / d0 + w1 / d1)
-            };
-        }
-        if linear {
-            slope[0] = 0.0;
-            slope[n - 1] = 0.0;
-        }
-        let mut t = Self {
-            x,
-            y,
-            slope,
-            piece: Vec::new(),
-            ends: [[0.0; 3]; 2],
-            inv_spacing: 0.0,
-        };
-        t.expand(linear);
-        Ok(t)
-    }
-
-    /// Fill the per-interval coefficients and the uniform-grid index from x, y, slope;
-    /// `linear`: straight lines between the points instead of PCHIP (input schedules).
-    fn expand(&mut self, linear: bool) {
-        let n = self.x.len();
-        self.piece = (0..n - 1)
+        let piece = (0..n - 1)
             .map(|i| {
-                let (x, y) = (self.x[i], self.y[i]);
-                let h = self.x[i + 1] - x;
-                let secant = (self.y[i + 1] - y) / h;
+                let (xi, yi) = (x[i], y[i]);
+                let h = x[i + 1] - xi;
+                let secant = (y[i + 1] - yi) / h;
                 if linear {
-                    return [x, y, secant, 0.0, 0.0];
+                    return [xi, yi, secant, 0.0, 0.0];
                 }
                 // Cubic Hermite on [x_i, x_i + h] with end slopes m₀, m₁ in powers of d.
-                let (m0, m1) = (self.slope[i], self.slope[i + 1]);
+                let (m0, m1) = (slope[i], slope[i + 1]);
                 [
-                    x,
-                    y,
+                    xi,
+                    yi,
                     m0,
                     (3.0 * secant - 2.0 * m0 - m1) / h,
                     (m0 + m1 - 2.0 * secant) / (h * h),
                 ]
             })
             .collect();
-        self.ends = [
-            [self.x[0], self.y[0], self.slope[0]],
-            [self.x[n - 1], self.y[n - 1], self.slope[n - 1]],
-        ];
-        let spacing = (self.x[n - 1] - self.x[0]) / (n - 1) as f64;
-        let uniform = self
-            .x
+        let ends = [[x[0], y[0], slope[0]], [x[n - 1], y[n - 1], slope[n - 1]]];
+        let spacing = (x[n - 1] - x[0]) / (n - 1) as f64;
+        let uniform = x
             .windows(2)
             .all(|w| ((w[1] - w[0]) - spacing).abs() <= 1e-9 * spacing);
-        self.inv_spacing = if uniform { 1.0 / spacing } else { 0.0 };
+        Ok(Self {
+            x,
+            piece,
+            ends,
+            inv_spacing: if uniform { 1.0 / spacing } else { 0.0 },
+        })
     }
 
     /// The interval i with x_i ≤ x < x_{i+1}, for x strictly inside the table.
@@ -210,6 +172,34 @@ impl Table {
     }
 }
 
+/// Node slopes dy/dx: the Fritsch–Carlson rule (PCHIP), or for a `linear` table the
+/// same inside with zero end slopes (held constant outside).
+fn node_slopes(x: &[f64], y: &[f64], linear: bool) -> Vec<f64> {
+    let n = x.len();
+    let secant: Vec<f64> = (0..n - 1)
+        .map(|i| (y[i + 1] - y[i]) / (x[i + 1] - x[i]))
+        .collect();
+    let mut slope = vec![0.0; n];
+    slope[0] = secant[0];
+    slope[n - 1] = secant[n - 2];
+    for i in 1..n - 1 {
+        let (d0, d1) = (secant[i - 1], secant[i]);
+        slope[i] = if d0 * d1 <= 0.0 {
+            0.0
+        } else {
+            // Weighted harmonic mean [Fritsch & Carlson 1980; Fritsch & Butland 1984].
+            let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
+            let (w0, w1) = (2.0 * h1 + h0, h1 + 2.0 * h0);
+            (w0 + w1) / (w0 / d0 + w1 / d1)
+        };
+    }
+    if linear {
+        slope[0] = 0.0;
+        slope[n - 1] = 0.0;
+    }
+    slope
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -247,14 +237,16 @@ mod tests {
         assert!((l - r).abs() < 1e-3 * l.abs());
     }
 
-    /// Independent reference: the cubic Hermite basis in s = (x − x_i)/h on interval i.
-    fn hermite(t: &Table, x: f64) -> (f64, f64) {
-        let i = (0..t.x.len() - 1)
-            .find(|&i| x < t.x[i + 1])
-            .unwrap_or(t.x.len() - 2);
-        let h = t.x[i + 1] - t.x[i];
-        let s = (x - t.x[i]) / h;
-        let (y0, y1, m0, m1) = (t.y[i], t.y[i + 1], t.slope[i] * h, t.slope[i + 1] * h);
+    /// Independent reference: the cubic Hermite basis in s = (x − x_i)/h on interval i of
+    /// the data (xs, ys) with the PCHIP node slopes.
+    fn hermite(xs: &[f64], ys: &[f64], x: f64) -> (f64, f64) {
+        let slope = node_slopes(xs, ys, false);
+        let i = (0..xs.len() - 1)
+            .find(|&i| x < xs[i + 1])
+            .unwrap_or(xs.len() - 2);
+        let h = xs[i + 1] - xs[i];
+        let s = (x - xs[i]) / h;
+        let (y0, y1, m0, m1) = (ys[i], ys[i + 1], slope[i] * h, slope[i + 1] * h);
         let (s2, s3) = (s * s, s * s * s);
         let v = (2.0 * s3 - 3.0 * s2 + 1.0) * y0
             + (s3 - 2.0 * s2 + s) * m0
@@ -278,20 +270,23 @@ mod tests {
         let damper_y = vec![
             -1300.0, -850.0, -600.0, -450.0, -260.0, -150.0, 0.0, 75.0, 130.0, 220.0, 290.0,
         ];
-        let uniform = Table::new("camber", travel, camber.to_vec()).unwrap();
-        let unequal = Table::new("damper", damper_x, damper_y).unwrap();
+        let uniform = Table::new("camber", travel.clone(), camber.to_vec()).unwrap();
+        let unequal = Table::new("damper", damper_x.clone(), damper_y.clone()).unwrap();
         assert!(uniform.inv_spacing > 0.0 && unequal.inv_spacing == 0.0);
-        for t in [&uniform, &unequal] {
+        for (t, xs, ys) in [
+            (&uniform, &travel, &camber.to_vec()),
+            (&unequal, &damper_x, &damper_y),
+        ] {
             let (lo, hi) = t.domain();
             for k in 0..=4000 {
                 let x = lo + (hi - lo) * k as f64 / 4000.0;
                 let (y, dy) = t.eval(x);
-                let (yr, dyr) = hermite(t, x);
-                let scale = t.y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let (yr, dyr) = hermite(xs, ys, x);
+                let scale = ys.iter().fold(0.0f64, |m, v| m.max(v.abs()));
                 assert!((y - yr).abs() <= 1e-12 * scale, "value at {x}: {y} vs {yr}");
                 assert!((dy - dyr).abs() <= 1e-9 * scale / (hi - lo), "slope at {x}");
             }
-            for (&x, &y) in t.x.iter().zip(&t.y) {
+            for (&x, &y) in xs.iter().zip(ys) {
                 assert!(
                     (t.value(x) - y).abs() <= 1e-12 * y.abs().max(1.0),
                     "node {x}"
