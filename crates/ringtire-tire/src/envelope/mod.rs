@@ -43,6 +43,7 @@ mod cam;
 mod contact;
 mod params;
 mod path;
+mod samples;
 mod window;
 
 pub use cam::{contour_height, contour_reach};
@@ -54,6 +55,7 @@ use crate::EffectivePlane;
 use nalgebra::Unit;
 use ringtire_core::{Rot3, Vec3};
 use ringtire_road::Road;
+use samples::Samples;
 use wide::f64x2;
 use window::{Mirrored, Window};
 
@@ -143,11 +145,8 @@ pub struct Enveloper {
     rows_yy: f64,
     /// Least-squares curvature weights along the length.
     parabola_weights: Vec<f64>,
-    /// Road samples per row, in row blocks (padding lanes 0).
-    samples: Mirrored<Block>,
-    /// Per sample index: the common value of its rows if every row's sample is the same,
-    /// else NaN.
-    sample_level: Window,
+    /// Road samples per row, and where every row has the same one.
+    samples: Samples,
     /// The rows in chunks of up to [`CHUNK`] blocks, each with its fine points and search.
     chunks: Vec<RowChunk>,
     /// Per node: the cam height of every row, their sum and their y-moment.
@@ -198,7 +197,7 @@ impl Enveloper {
         let sample_span = fine_span / FINE_PER_SAMPLE + 4;
         let nw = params.n_width;
         let blocks = nw.div_ceil(LANES);
-        let samples = Mirrored::new(sample_span, blocks);
+        let samples = Samples::new(sample_span, blocks);
         let batch = samples.capacity() * nw;
         let mut env = Self {
             params,
@@ -210,7 +209,6 @@ impl Enveloper {
             rows_y: vec![0.0; nw],
             rows_yy: 0.0,
             parabola_weights: parabola_weights(params.n_length),
-            sample_level: Window::new(samples.capacity(), 1),
             samples,
             chunks: (0..blocks)
                 .step_by(CHUNK)
@@ -354,7 +352,6 @@ impl Enveloper {
                 // start (or restart) with the grid aligned to the world along the heading
                 self.travel = ground.0 * heading.0 + ground.1 * heading.1;
                 self.samples.clear();
-                self.sample_level.clear();
                 for chunk in &mut self.chunks {
                     chunk.fine.clear();
                 }
@@ -378,7 +375,6 @@ impl Enveloper {
         let s_lo = f_lo.div_euclid(m);
         let s_hi = (f_hi - 1).div_euclid(m) + 2;
 
-        self.sample_level.cover(s_lo..s_hi);
         for range in self.samples.cover(s_lo..s_hi) {
             self.sample_road(road, range);
         }
@@ -388,7 +384,7 @@ impl Enveloper {
                 // fine point f between samples i = ⌊f/m⌋ and i + 1
                 let i = f.div_euclid(m);
                 let t = Block::splat(f.rem_euclid(m) as f64 / m as f64);
-                let (z0, z1) = self.samples.run(i..i + 2).split_at(blocks);
+                let (z0, z1) = self.samples.rows(i..i + 2).split_at(blocks);
                 let (z0, z1) = (&z0[chunk.blocks.clone()], &z1[chunk.blocks.clone()]);
                 chunk
                     .fine
@@ -433,17 +429,7 @@ impl Enveloper {
                         *z = 0.0;
                     }
                 }
-                // padding lanes 0
-                let blocks = zq.chunks(LANES).map(|rows| {
-                    Block::new(std::array::from_fn(|l| rows.get(l).map_or(0.0, |&z| z)))
-                });
-                self.samples.set(i, blocks);
-                let first = zq[0];
-                self.sample_level.slot_mut(i)[0] = if zq[1..].iter().all(|&z| z == first) {
-                    first
-                } else {
-                    f64::NAN
-                };
+                self.samples.set(i, zq);
             }
             start = end;
         }
@@ -498,10 +484,9 @@ impl Enveloper {
     /// per-row maxima.
     fn survey(&mut self, range: (i64, i64)) {
         let was_rough = self.level.is_none();
-        let z = self.sample_level.get(range.0, 0);
+        let z = self.samples.level(range.0);
         // NaN (a slot whose rows differ) is equal to nothing
-        let level =
-            (range.0 + 1..=range.1).all(|i| self.sample_level.get(i, 0) == z) && !z.is_nan();
+        let level = (range.0 + 1..=range.1).all(|i| self.samples.level(i) == z) && !z.is_nan();
         self.level = level.then(|| Level {
             height: z,
             // the sum as the search's loop forms it, so the result is the same
@@ -510,12 +495,12 @@ impl Enveloper {
         if self.level.is_none() {
             let stepped = was_rough && self.reach_range == Some((range.0 - 1, range.1 - 1));
             let blocks = self.row_max.len();
-            let reach = self.samples.run(range.0..range.1 + 1);
+            let reach = self.samples.rows(range.0..range.1 + 1);
             if stepped {
                 // one sample left the range and one entered: unless the one that left was
                 // the maximum of a row, the maximum is the larger of the old one and the
                 // new sample (else the block is recomputed: the same maxima)
-                let left = self.samples.run(range.0 - 1..range.0);
+                let left = self.samples.rows(range.0 - 1..range.0);
                 let entered = &reach[reach.len() - blocks..];
                 let steps = self
                     .row_max
