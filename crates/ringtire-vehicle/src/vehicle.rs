@@ -211,9 +211,6 @@ pub struct Vehicle<T: Tire> {
     scratch: Vec<f64>,
     /// The end planes of the last [`Vehicle::step_on`] (the next one's start planes).
     carried_planes: Option<[EffectivePlane; 4]>,
-    /// The corner kinematics and wheel angles of the last set-up evaluation
-    /// ([`Hub::Deferred`]), for the mean-wrench pass at the same chassis state.
-    set_up: Option<SetUp>,
 }
 
 /// What one wheel's tire, spin and travel integration holds over a vehicle step: the tire
@@ -285,8 +282,9 @@ enum Hub<'a> {
     /// the chassis is not solved, the evaluation's accelerations are left at zero. With
     /// the corner kinematics and carriers at the state when the caller has them.
     Deferred(Option<&'a Carriers>),
-    /// The wheels' mean wrenches over the step (outputs from the last sample).
-    Mean(&'a [HubWrench; 4]),
+    /// The wheels' mean wrenches over the step (outputs from the last sample), at the
+    /// chassis state of the set-up (only the spins have moved) and with its kinematics.
+    Mean(&'a [HubWrench; 4], &'a SetUp),
 }
 
 /// The corner kinematics of the four wheels at their travels.
@@ -567,12 +565,10 @@ impl<T: Tire> Vehicle<T> {
             warnings: Vec::new(),
             scratch: vec![0.0; n_tire + 3],
             carried_planes: None,
-            set_up: None,
         };
         v.gearbox = Gearbox::for_speed(&v.params.driveline, init.speed, 0.2);
         v.settle(init, planes, &wheel_load)?;
-        let eval = v.evaluate(planes, 1e-3, Hub::Evaluate);
-        v.sample = eval;
+        v.sample = v.evaluate(planes, 1e-3, Hub::Evaluate).0;
         v.sample_state = v.state;
         Ok(v)
     }
@@ -723,13 +719,18 @@ impl<T: Tire> Vehicle<T> {
         }
     }
 
-    /// One evaluation of all forces and accelerations at the current state.
-    fn evaluate(&mut self, planes: &[EffectivePlane; 4], h: f64, hub: Hub<'_>) -> Evaluation {
+    /// One evaluation of all forces and accelerations at the current state, and the corner
+    /// kinematics and wheel angles it used (the set-up a [`Hub::Mean`] pass takes).
+    fn evaluate(
+        &mut self,
+        planes: &[EffectivePlane; 4],
+        h: f64,
+        hub: Hub<'_>,
+    ) -> (Evaluation, SetUp) {
         let st = self.state;
         let p = &self.params;
-        // The mean-wrench pass is at the state of the set-up (only the spins have moved).
-        let (kins, angles) = match (hub, self.set_up.take()) {
-            (Hub::Mean(_), Some(set_up)) => set_up,
+        let set_up = match hub {
+            Hub::Mean(_, set_up) => *set_up,
             _ => {
                 let kins = match hub {
                     Hub::Deferred(Some(carriers)) => carriers.kins,
@@ -738,10 +739,7 @@ impl<T: Tire> Vehicle<T> {
                 (kins, self.wheel_angles_with(&st, &kins))
             }
         };
-        if matches!(hub, Hub::Deferred(_)) {
-            self.set_up = Some((kins, angles));
-        }
-        let (steer, camber, rack, steer_rate) = angles;
+        let (kins, (steer, camber, rack, steer_rate)) = set_up;
         let r_EB = st.q_EB.to_rotation_matrix();
         let r_BE = r_EB.inverse();
         let g_B = r_BE * Vec3::new(0.0, 0.0, -GRAVITY);
@@ -795,14 +793,14 @@ impl<T: Tire> Vehicle<T> {
         let stateful = <T::State as OdeState>::LEN > 0;
         // The wheels' held inputs are set up for their RK4 by the evaluation at the start of
         // a step; the mean-wrench pass at the same state would only write them again.
-        let sets_up = stateful && !matches!(hub, Hub::Mean(_));
+        let sets_up = stateful && !matches!(hub, Hub::Mean(..));
         for i in 0..4 {
             let c = self.corners[i];
             let kin = kins[i];
             // The mean-wrench pass reads only the carrier's orientation, which the set-up
             // held for the wheel's RK4.
             let input = match hub {
-                Hub::Mean(_) if stateful => self.held[i].input,
+                Hub::Mean(..) if stateful => self.held[i].input,
                 _ => {
                     let r_BC = match hub {
                         Hub::Deferred(Some(carriers)) => carriers.rotation(i, steer[i], camber[i]),
@@ -814,7 +812,7 @@ impl<T: Tire> Vehicle<T> {
             let out = match hub {
                 Hub::Evaluate => self.tire.evaluate(&self.tire_state[i], &input).1,
                 Hub::Deferred(_) => TireOutput::default(),
-                Hub::Mean(_) => self.sample.tire[i],
+                Hub::Mean(..) => self.sample.tire[i],
             };
             let spin_axis = input.r_EC * Vec3::y();
             let t_tire = out.m_hub_E.dot(&spin_axis);
@@ -888,7 +886,7 @@ impl<T: Tire> Vehicle<T> {
             ev.tire[i] = out;
             // Kane's equations: hub wrench on the unsprung point mass and the carrier.
             let (f_hub, m_carrier) = match hub {
-                Hub::Mean(w) => {
+                Hub::Mean(w, _) => {
                     ev.brake[i] = w[i].brake;
                     (w[i].force, w[i].moment - w[i].spin * spin_axis)
                 }
@@ -909,7 +907,7 @@ impl<T: Tire> Vehicle<T> {
             path_norm[i] = e.dot(&e);
             let axle = p.axle(i);
             let q_susp = match hub {
-                Hub::Mean(w) => w[i].suspension,
+                Hub::Mean(w, _) => w[i].suspension,
                 _ => {
                     elastic_force(axle, c.spring_preload, st.travel[i], st.travel_rate[i]) + arb[i]
                 }
@@ -935,7 +933,7 @@ impl<T: Tire> Vehicle<T> {
         }
         if matches!(hub, Hub::Deferred(_)) {
             // Only the set-up: the chassis is solved with the wheels' mean wrenches.
-            return ev;
+            return (ev, set_up);
         }
         force -= m_total * wv;
         let mut schur = SMatrix::<f64, 6, 6>::zeros();
@@ -971,7 +969,7 @@ impl<T: Tire> Vehicle<T> {
         }
         ev.body_accel = Vec3::new(accel[0], accel[1], accel[2]);
         ev.body_ang_accel = Vec3::new(accel[3], accel[4], accel[5]);
-        ev
+        (ev, set_up)
     }
 
     /// Advance by `h` [s] with `controls` held, each wheel on its effective plane
@@ -1156,7 +1154,7 @@ impl<T: Tire> Vehicle<T> {
         } else {
             Hub::Evaluate
         };
-        let mut ev = self.evaluate(planes, h, hub);
+        let (mut ev, set_up) = self.evaluate(planes, h, hub);
         self.sample = ev;
         self.sample_state = self.state;
         self.sample_time = self.time;
@@ -1180,7 +1178,7 @@ impl<T: Tire> Vehicle<T> {
             // chassis then moves under the wheels' mean wrench over the step.
             let wrench: [HubWrench; 4] =
                 std::array::from_fn(|i| self.advance_wheel(i, h, &paths[i]));
-            ev = self.evaluate(planes, h, Hub::Mean(&wrench));
+            ev = self.evaluate(planes, h, Hub::Mean(&wrench, &set_up)).0;
             self.sample = ev;
             hub = Some(wrench);
         }
@@ -1486,7 +1484,7 @@ impl<T: Tire> Vehicle<T> {
         &mut self,
         planes: &[EffectivePlane; 4],
     ) -> (f64, f64, [f64; 4]) {
-        let ev = self.evaluate(planes, 1e-3, Hub::Evaluate);
+        let ev = self.evaluate(planes, 1e-3, Hub::Evaluate).0;
         let a_E = self.state.q_EB * (ev.body_accel + self.state.w_B.cross(&self.state.v_B));
         (a_E.z, ev.body_ang_accel.y, ev.travel_accel)
     }
