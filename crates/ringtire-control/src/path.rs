@@ -73,7 +73,8 @@ impl CircleFollower {
         }
         let speed = m.speed.max(1.0);
         let (centre, r, dir) = (self.centre, self.radius.abs(), self.radius.signum());
-        let preview = (speed * self.preview_time).clamp(2.0, 1.5 * r);
+        // at least 2 m, at most 1.5 r (the bound that wins on circles below 1.33 m)
+        let preview = (speed * self.preview_time).max(2.0).min(1.5 * r);
         // Angle of the vehicle about the centre, then the previewed point on the circle.
         let (dx, dy) = (m.position[0] - centre[0], m.position[1] - centre[1]);
         let theta = dy.atan2(dx) + dir * preview / r;
@@ -296,6 +297,19 @@ mod tests {
             },
         );
         assert!(max_err < 0.1, "radius error {max_err} m");
+    }
+
+    /// On a circle below 1.33 m (the smallest a maneuver takes is 1 m) the preview is
+    /// 1.5 r, not the 2 m floor: the follower steers, finitely, without a panic.
+    #[test]
+    fn a_tiny_circle_is_followed_without_a_panic() {
+        let mut c = CircleFollower::through([0.0, 0.0], 0.0, 1.2, WHEELBASE, RATIO, 0.01);
+        drive(
+            1.0,
+            500,
+            |m| c.update(m),
+            |_, x, y| assert!(x.is_finite() && y.is_finite()),
+        );
     }
 
     /// A B-class car as a linear single-track model (the default vehicle's mass, yaw

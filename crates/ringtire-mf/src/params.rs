@@ -621,6 +621,47 @@ impl MfParams {
                 return Err(invalid(key, format!("must be > 0, found {v}")));
             }
         }
+        // The validity ranges clamp the inputs: a range must not be empty.
+        let ranges = [
+            (
+                "[VERTICAL_FORCE_RANGE] FZMIN",
+                "FZMAX",
+                c.load_range.fzmin,
+                c.load_range.fzmax,
+            ),
+            (
+                "[LONG_SLIP_RANGE] KPUMIN",
+                "KPUMAX",
+                c.long_slip_range.kpumin,
+                c.long_slip_range.kpumax,
+            ),
+            (
+                "[SLIP_ANGLE_RANGE] ALPMIN",
+                "ALPMAX",
+                c.slip_angle_range.alpmin,
+                c.slip_angle_range.alpmax,
+            ),
+            (
+                "[INCLINATION_ANGLE_RANGE] CAMMIN",
+                "CAMMAX",
+                c.inclination_range.cammin,
+                c.inclination_range.cammax,
+            ),
+            (
+                "[INFLATION_PRESSURE_RANGE] PRESMIN",
+                "PRESMAX",
+                c.pressure_range.presmin,
+                c.pressure_range.presmax,
+            ),
+        ];
+        for (key, max_key, lo, hi) in ranges {
+            if !(lo <= hi) {
+                return Err(invalid(
+                    key,
+                    format!("must not exceed {max_key}: {lo} > {hi}"),
+                ));
+            }
+        }
         let (r0, fz0, cz) = (
             c.dimension.unloaded_radius,
             c.vertical.fnomin,

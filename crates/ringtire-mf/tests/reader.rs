@@ -239,6 +239,14 @@ fn every_parser_error_names_file_line_and_key() {
     );
     let e = err(&format!("{HEAD}[VERTICAL]\nQ_FZ2 = 1e9\n"));
     assert!(e.to_string().contains("Q_FZ2"));
+    // an empty validity range (the inputs are clamped to it)
+    let e = err(&format!(
+        "{HEAD}[LONG_SLIP_RANGE]\nKPUMIN = 1.5\nKPUMAX = -1.5\n"
+    ));
+    assert!(
+        e.to_string().contains("KPUMIN") && e.to_string().contains("KPUMAX"),
+        "{e}"
+    );
     let e = MagicFormula::from_file(Path::new("/nonexistent/x.tir")).unwrap_err();
     assert!(matches!(e, TirError::Io { .. }) && e.to_string().contains("/nonexistent/x.tir"));
 }

@@ -367,6 +367,12 @@ fn bad_parameters_and_inputs_are_rejected_or_harmless() {
             ..
         })
     ));
+    // cams that could never be further apart than the nodes (ELLIPS_SHIFT 0.001)
+    let bad = EnvelopeParams { p_ls: 1e-3, ..p };
+    assert!(matches!(
+        Enveloper::new(bad, B),
+        Err(EnvelopeError::SpacingBelowNodes { .. })
+    ));
     assert!(Enveloper::new(p, -1.0).is_err());
     let road = cleat(0.01, 0.02, 1.0, 10.0);
     let mut env = Enveloper::new(p, B).unwrap();

@@ -78,6 +78,10 @@ pub fn build(scenario: &Scenario, road: RoadChoice) -> Result<Setup, SimError> {
                 .map_err(|e| scenario.invalid("tire", e.to_string()))?;
             let modal = if tire_section.modal_coordinates {
                 let config: RigConfig = scenario.required_table("rig")?;
+                // the rig's own errors name the rig, not the modal filter built on it
+                config
+                    .validate()
+                    .map_err(|e| scenario.invalid("rig", e.to_string()))?;
                 let filter = ModalFilter::at_start(ring.clone(), &config)
                     .map_err(|e| scenario.invalid("tire.modal_coordinates", e.to_string()))?;
                 Some(filter)

@@ -14,6 +14,19 @@ pub enum EnvelopeError {
         /// The value found.
         value: f64,
     },
+    /// The longest front–rear cam spacing is shorter than the node spacing.
+    #[error(
+        "ELLIPS_SHIFT·2·ELLIPS_LENGTH·R0 = {spacing} m, the longest cam spacing, must be at \
+         least the node spacing ROAD_INCREMENT/{per_sample} = {node} m"
+    )]
+    SpacingBelowNodes {
+        /// The longest cam spacing [m].
+        spacing: f64,
+        /// The node spacing [m].
+        node: f64,
+        /// Nodes per road sample.
+        per_sample: usize,
+    },
     /// A cam count outside its allowed range.
     #[error("enveloping parameter {key} = {value} must be an integer in {min}..={max}")]
     BadCount {
@@ -136,6 +149,17 @@ impl EnvelopeParams {
             if !(value.is_finite() && value > 0.0) {
                 return Err(EnvelopeError::NotPositive { key, value });
             }
+        }
+        let (spacing, node) = (
+            self.p_ls * 2.0 * self.a_e,
+            self.road_increment / super::FINE_PER_SAMPLE as f64,
+        );
+        if spacing < node {
+            return Err(EnvelopeError::SpacingBelowNodes {
+                spacing,
+                node,
+                per_sample: super::FINE_PER_SAMPLE,
+            });
         }
         for (key, value, min) in [
             ("ELLIPS_NWIDTH", self.n_width, 1),
