@@ -655,7 +655,7 @@ impl MfParams {
             ),
         ];
         for (key, max_key, lo, hi) in ranges {
-            if !(lo <= hi) {
+            if lo > hi || lo.is_nan() || hi.is_nan() {
                 return Err(invalid(
                     key,
                     format!("must not exceed {max_key}: {lo} > {hi}"),
