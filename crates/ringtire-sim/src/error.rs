@@ -55,6 +55,20 @@ pub enum SimError {
         /// The model's error.
         source: ModelError,
     },
+    /// The memory for the recording cannot be had.
+    #[error(
+        "cannot hold the recording of {samples} samples × {channels} channels ({}): {reason}; \
+         shorten scenario.duration_s or lower scenario.output_rate_hz",
+        gigabytes(*samples, *channels)
+    )]
+    Recording {
+        /// Samples per channel.
+        samples: usize,
+        /// Channels recorded.
+        channels: usize,
+        /// What the allocator said.
+        reason: String,
+    },
     /// An analysis was asked for something the recording cannot give.
     #[error("analysis: {0}")]
     Analysis(String),
@@ -76,4 +90,10 @@ impl SimError {
             source,
         }
     }
+}
+
+/// The size of a recording of `samples` × (`channels` + time) values, "12.3 GB".
+fn gigabytes(samples: usize, channels: usize) -> String {
+    let bytes = samples as f64 * (channels + 1) as f64 * std::mem::size_of::<f64>() as f64;
+    format!("{:.1} GB", bytes / 1e9)
 }

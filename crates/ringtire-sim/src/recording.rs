@@ -14,17 +14,26 @@ pub struct Recording {
 }
 
 impl Recording {
-    /// An empty recording of `channels`, with room for `capacity` samples.
-    pub fn new(channels: Vec<Channel>, capacity: usize) -> Self {
+    /// An empty recording of `channels`, with room for `capacity` samples, or the
+    /// allocator's error when that memory cannot be had.
+    pub fn try_new(
+        channels: Vec<Channel>,
+        capacity: usize,
+    ) -> Result<Self, std::collections::TryReserveError> {
+        let column = || -> Result<Vec<f64>, std::collections::TryReserveError> {
+            let mut v = Vec::new();
+            v.try_reserve_exact(capacity)?;
+            Ok(v)
+        };
         let columns = channels
             .iter()
-            .map(|_| Vec::with_capacity(capacity))
-            .collect();
-        Self {
+            .map(|_| column())
+            .collect::<Result<_, _>>()?;
+        Ok(Self {
             channels,
-            time: Vec::with_capacity(capacity),
+            time: column()?,
             columns,
-        }
+        })
     }
 
     /// Append one sample row taken at `t` (`row.len()` equals the channel count).
@@ -100,8 +109,8 @@ mod tests {
     #[test]
     fn deltas_subtract_the_baseline_sample_by_sample() {
         let ch = vec![Channel::new("fx", "N")];
-        let mut run = Recording::new(ch.clone(), 2);
-        let mut base = Recording::new(ch, 2);
+        let mut run = Recording::try_new(ch.clone(), 2).unwrap();
+        let mut base = Recording::try_new(ch, 2).unwrap();
         run.push(0.0, &[5.0]);
         run.push(0.1, &[7.0]);
         base.push(0.0, &[1.0]);

@@ -97,6 +97,9 @@ pub struct RunOutput {
 /// [`Experiment::finished`].
 ///
 /// After each step the state is checked for NaN/infinity (the error names the state entry
+/// Largest recording a run may hold [bytes] (the time and every channel, `f64` each).
+const MAX_RECORDING_BYTES: f64 = 64e9;
+
 /// and the time); each recorded sample is checked the same way. Model errors carry the time.
 pub fn run<E: Experiment + ?Sized>(
     experiment: &mut E,
@@ -105,9 +108,24 @@ pub fn run<E: Experiment + ?Sized>(
     step_s: f64,
 ) -> Result<RunOutput, SimError> {
     let channels = experiment.channels();
+    let (samples, count) = (steps / decimation + 1, channels.len());
+    let too_large = |reason: String| SimError::Recording {
+        samples,
+        channels: count,
+        reason,
+    };
+    // A bound that holds whatever the operating system promises (with overcommit, a
+    // reservation of any size may succeed and fail only when written).
+    if samples as f64 * (count + 1) as f64 * 8.0 > MAX_RECORDING_BYTES {
+        return Err(too_large(format!(
+            "more than the {:.0} GB a recording may take",
+            MAX_RECORDING_BYTES / 1e9
+        )));
+    }
+    let recording = Recording::try_new(channels, samples).map_err(|e| too_large(e.to_string()))?;
     let mut recorder = Recorder {
-        row: vec![0.0; channels.len()],
-        recording: Recording::new(channels, steps / decimation + 1),
+        row: vec![0.0; count],
+        recording,
         period_s: decimation as f64 * step_s,
         tolerance_s: 1e-6 * step_s,
         next: 0,

@@ -307,6 +307,21 @@ fn a_cleat_above_the_cams_range_warns() {
     assert!(!warned("height_m = 0.010"));
 }
 
+/// A run too long to record (1e7 s at 1 kHz: 1e10 samples of every channel) is an error
+/// before it starts, not an abort of the allocator.
+#[test]
+fn a_recording_too_large_to_hold_is_an_error() {
+    let text = std::fs::read_to_string(root().join("scenarios/straight_brake.toml"))
+        .unwrap()
+        .replace("../data/", &format!("{}/data/", root().display()))
+        .replace("duration_s = 8.0", "duration_s = 1e7");
+    let msg = error_of(&scratch("huge"), "huge.toml", &text);
+    assert!(
+        msg.contains("cannot hold the recording") && msg.contains("duration_s"),
+        "{msg}"
+    );
+}
+
 /// Every scenario shipped in `scenarios/` (what `ringtire paper` runs) runs to its end
 /// without an error and without a non-finite value; the seed's maneuvers keep the car on
 /// the road: the lane change ends within 1 m of the new lane's centre.

@@ -54,10 +54,11 @@ mod tests {
 
     #[test]
     fn the_header_carries_units() {
-        let mut r = Recording::new(
+        let mut r = Recording::try_new(
             vec![Channel::new("fx", "N"), Channel::new("omega", "rad/s")],
             1,
-        );
+        )
+        .unwrap();
         r.push(0.0, &[1.0, 2.0]);
         let path =
             std::env::temp_dir().join(format!("ringtire-sim-csv-{}.csv", std::process::id()));
