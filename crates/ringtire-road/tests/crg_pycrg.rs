@@ -83,8 +83,9 @@ fn points(road: &CrgRoad, seed: u64, scale: usize) -> Vec<Point> {
     p
 }
 
-/// Runs the oracle once for several (file, points) jobs; returns each job's rows.
-fn run_oracle(jobs: &[Job], dir: &Path) -> Vec<Vec<Vec<f64>>> {
+/// Runs the oracle once for several (file, points) jobs; returns each job's rows, or
+/// `None` where pycrg refuses the file.
+fn run_oracle(jobs: &[Job], dir: &Path) -> Vec<Option<Vec<Vec<f64>>>> {
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pycrg_oracle.py");
     let mut cmd = Command::new("python3");
     cmd.arg(&script);
@@ -108,8 +109,11 @@ fn run_oracle(jobs: &[Job], dir: &Path) -> Vec<Vec<Vec<f64>>> {
     );
     (0..jobs.len())
         .map(|k| {
-            std::fs::read_to_string(dir.join(format!("oracle{k}.csv")))
-                .unwrap()
+            let text = std::fs::read_to_string(dir.join(format!("oracle{k}.csv"))).unwrap();
+            if text.starts_with("refused") {
+                return None;
+            }
+            let rows = text
                 .lines()
                 .skip(1)
                 .map(|l| {
@@ -118,7 +122,8 @@ fn run_oracle(jobs: &[Job], dir: &Path) -> Vec<Vec<Vec<f64>>> {
                         .map(|s| s.parse::<f64>().unwrap())
                         .collect()
                 })
-                .collect()
+                .collect();
+            Some(rows)
         })
         .collect()
 }
@@ -142,7 +147,10 @@ fn compare_all(files: &[(PathBuf, u64)], scale: usize, dir: &Path) -> Vec<String
     let references = run_oracle(&jobs, dir);
     let mut failures = Vec::new();
     for ((road, (file, pts)), reference) in roads.iter().zip(&jobs).zip(&references) {
-        failures.extend(compare(road, file, pts, reference));
+        match reference {
+            Some(rows) => failures.extend(compare(road, file, pts, rows)),
+            None => failures.push(format!("pycrg refuses {}, we read it", file.display())),
+        }
     }
     failures
 }
@@ -319,4 +327,105 @@ fn all_four_formats_match_pycrg() {
         }
     }
     report(compare_all(&jobs, 2, &dir));
+}
+
+/// A copy of the sample `name` with each `(from, to)` text replaced (once each).
+fn edited(name: &str, edits: &[(&str, &str)], out: &Path) -> PathBuf {
+    let mut text = std::fs::read_to_string(data_dir().join(name)).unwrap();
+    for (from, to) in edits {
+        assert!(text.contains(from), "{name} has no `{from}`");
+        text = text.replacen(from, to, 1);
+    }
+    std::fs::write(out, text).unwrap();
+    out.to_path_buf()
+}
+
+/// Header variants both libraries read: long sections numbered out of order,
+/// LONG_SECTION_V_RIGHT > LONG_SECTION_V_LEFT with explicit positions and banking, and
+/// smoothing zones that are not > 0 (ignored).
+#[test]
+fn header_edge_cases_match_pycrg() {
+    let dir = temp_dir("edges");
+    let straight = "handmade_straight.crg";
+    let banked = "handmade_curved_banked_sloped.crg";
+    let smooth =
+        "$ROAD_CRG_OPTS\nBORDER_SMOOTH_UBEG = 0.0\nBORDER_SMOOTH_UEND = -1.0\n$\n$KD_Definition";
+    let cases: [(&str, Vec<(&str, &str)>); 4] = [
+        (
+            straight,
+            vec![(
+                "D:long section 1,m                        ! 1.5m right of reference line\nD:long section 2,m",
+                "D:long section 2,m\nD:long section 1,m",
+            )],
+        ),
+        (
+            banked,
+            vec![
+                (
+                    "LONG_SECTION_V_RIGHT     =-1.50",
+                    "LONG_SECTION_V_RIGHT     = 1.50",
+                ),
+                (
+                    "LONG_SECTION_V_LEFT      = 1.50",
+                    "LONG_SECTION_V_LEFT      =-1.50",
+                ),
+            ],
+        ),
+        (straight, vec![("$KD_Definition", smooth)]),
+        (banked, vec![("$KD_Definition", smooth)]),
+    ];
+    let jobs: Vec<(PathBuf, u64)> = cases
+        .iter()
+        .enumerate()
+        .map(|(k, (name, edits))| {
+            let out = dir.join(format!("edge{k}_{name}"));
+            (edited(name, edits, &out), 2000 + k as u64)
+        })
+        .collect();
+    report(compare_all(&jobs, 2, &dir));
+}
+
+/// Files pycrg refuses are errors here too, each naming what is wrong.
+#[test]
+fn malformed_files_are_refused_like_pycrg() {
+    let dir = temp_dir("refused");
+    let mods = |m: &str| format!("$ROAD_CRG_MODS\n{m}\n$\n$KD_Definition");
+    let cases = [
+        (mods("SCALE_LENGTH = 0.0"), "SCALE_LENGTH"),
+        (mods("SCALE_LENGTH = -1.0"), "SCALE_LENGTH"),
+        (mods("SCALE_WIDTH = -2.0"), "SCALE_WIDTH"),
+        (mods("GRID_NAN_OFFSET = 0.1"), "GRID_NAN_OFFSET"),
+        (
+            mods("GRID_NAN_MODE = 0\nGRID_NAN_OFFSET = 0.1"),
+            "GRID_NAN_OFFSET",
+        ),
+        (mods("REFPOINT_X = 1.0\nREFLINE_OFFSET_X = 2.0"), "exclude"),
+        (
+            mods("REFPOINT_U = 3.0\nREFPOINT_U_FRACTION = 0.5"),
+            "REFPOINT_U",
+        ),
+        (
+            mods("REFPOINT_V = 0.3\nREFPOINT_V_FRACTION = 0.5"),
+            "REFPOINT_V",
+        ),
+    ];
+    let mut files = Vec::new();
+    for (k, (block, _)) in cases.iter().enumerate() {
+        let out = dir.join(format!("refused{k}.crg"));
+        files.push(edited(
+            "handmade_straight.crg",
+            &[("$KD_Definition", block)],
+            &out,
+        ));
+    }
+    let jobs: Vec<Job> = files.iter().map(|f| (f.clone(), Vec::new())).collect();
+    let references = run_oracle(&jobs, &dir);
+    for ((file, (_, expected)), reference) in files.iter().zip(&cases).zip(&references) {
+        assert!(reference.is_none(), "pycrg reads {}", file.display());
+        let err = CrgRoad::from_file(file)
+            .err()
+            .unwrap_or_else(|| panic!("we read {}", file.display()))
+            .to_string();
+        assert!(err.contains(expected), "{err}");
+    }
 }

@@ -7,7 +7,8 @@ OUT.csv gets, per row: for "xy" rows u,v,z from a fresh contact point (no histor
 u_seq,v_seq,z_seq from one contact point used for all xy rows in order; for "uv" rows
 z = uv_to_z(u, v) and x,y = uv_to_xy(u, v). The road is opened as
 pycrg.RoadSurface.open(path): the file's modifiers, or OpenCRG's default modifiers when it
-has no $ROAD_CRG_MODS section.
+has no $ROAD_CRG_MODS section. When OpenCRG refuses the file (loading, or its modifiers'
+check), OUT.csv is the line "refused" and pycrg's message.
 """
 import csv
 import math
@@ -30,7 +31,12 @@ def main():
 
 
 def evaluate(crg, points, out):
-    road = pycrg.RoadSurface.open(crg)
+    try:
+        road = pycrg.RoadSurface.open(crg)
+    except pycrg.OpenCRGError as e:
+        with open(out, "w") as f:
+            f.write("refused\n" + str(e).splitlines()[0] + "\n")
+        return
     ds = road.dataset
     seq = road.contact_point
     rows = list(csv.DictReader(open(points)))

@@ -281,7 +281,16 @@ impl CrgRoad {
                 Some(b) => b[index_u] + frac_u * (b[index_u + 1] - b[index_u]),
                 None => self.bank_first,
             };
-            z += bank * v.clamp(self.v_first, self.v_last);
+            // clipped to the v range as the C code does it (first the lower, then the upper
+            // bound), which also holds when LONG_SECTION_V_RIGHT > LONG_SECTION_V_LEFT
+            let v_bank = if v < self.v_first {
+                self.v_first
+            } else if v > self.v_last {
+                self.v_last
+            } else {
+                v
+            };
+            z += bank * v_bank;
         }
         if !in_core_u {
             if border_u == EX_ZERO {

@@ -106,6 +106,11 @@ impl CrgRoad {
     /// Reads a CRG file; `modifiers` replaces the file's (use `Modifiers::default()` to get
     /// the data exactly as stored).
     pub fn from_file_with(path: &Path, modifiers: Modifiers) -> Result<Self, RoadError> {
+        modifiers.check().map_err(|message| RoadError::Data {
+            path: path.to_path_buf(),
+            line: 0,
+            message,
+        })?;
         let mut raw = parse::read(path)?;
         raw.modifiers = modifiers;
         Ok(prepare::build(raw))

@@ -88,6 +88,51 @@ impl Modifiers {
     }
 }
 
+impl Modifiers {
+    /// The C library's validation of a modifier set (`crgCheckMods`, which pycrg runs
+    /// before applying the modifiers): the combinations it refuses are errors here.
+    pub fn check(&self) -> Result<(), String> {
+        if self.scale_length.is_some_and(|f| f <= 0.0) {
+            return Err("modifier SCALE_LENGTH must be > 0".into());
+        }
+        if self.scale_width.is_some_and(|f| f <= 0.0) {
+            return Err("modifier SCALE_WIDTH must be > 0".into());
+        }
+        if self.grid_nan_offset.is_some() && !matches!(self.grid_nan_mode, Some(1 | 2)) {
+            return Err("modifier GRID_NAN_OFFSET needs GRID_NAN_MODE = 1 or 2".into());
+        }
+        let by_offset = [
+            self.refline_offset_x,
+            self.refline_offset_y,
+            self.refline_offset_z,
+            self.refline_offset_phi,
+        ];
+        let by_refpoint = [
+            self.refpoint_u_fraction,
+            self.refpoint_u,
+            self.refpoint_v_fraction,
+            self.refpoint_v,
+            self.refpoint_x,
+            self.refpoint_y,
+            self.refpoint_z,
+            self.refpoint_phi,
+        ];
+        if by_offset.iter().any(Option::is_some) && by_refpoint.iter().any(Option::is_some) {
+            return Err(
+                "modifiers REFLINE_OFFSET_* and REFPOINT_* exclude each other (one repositioning)"
+                    .into(),
+            );
+        }
+        if self.refpoint_u.is_some() && self.refpoint_u_fraction.is_some() {
+            return Err("only one of the modifiers REFPOINT_U and REFPOINT_U_FRACTION".into());
+        }
+        if self.refpoint_v.is_some() && self.refpoint_v_fraction.is_some() {
+            return Err("only one of the modifiers REFPOINT_V and REFPOINT_V_FRACTION".into());
+        }
+        Ok(())
+    }
+}
+
 /// Everything read from the file, before preparation.
 #[derive(Debug, Clone)]
 pub struct RawCrg {
@@ -397,7 +442,9 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
     }
     h.raw.v_by_position = by_position;
     let records = read_records(&h, &bytes[start..]).map_err(|m| err(0, m))?;
-    finish(h, records).map_err(|m| err(0, m))
+    let raw = finish(h, records).map_err(|m| err(0, m))?;
+    raw.modifiers.check().map_err(|m| err(0, m))?;
+    Ok(raw)
 }
 
 fn road_key(raw: &mut RawCrg, l: &str) {
@@ -473,9 +520,9 @@ fn option_key(o: &mut Options, l: &str) {
     } else if key("border_offset_v") {
         o.border_offset_v = Some(atof(text));
     } else if key("border_smooth_ubeg") {
-        o.smooth_u_begin = Some(atof(text));
+        o.smooth_u_begin = smoothing_zone(atof(text)).or(o.smooth_u_begin);
     } else if key("border_smooth_uend") {
-        o.smooth_u_end = Some(atof(text));
+        o.smooth_u_end = smoothing_zone(atof(text)).or(o.smooth_u_end);
     } else if key("refline_continuation") {
         match atoi(text) {
             0 => o.close_track = false,
@@ -483,6 +530,12 @@ fn option_key(o: &mut Options, l: &str) {
             _ => {}
         }
     }
+}
+
+/// A smoothing zone length; the C library ignores a length that is not > 0 ("must be
+/// greater than zero. Ignoring.").
+fn smoothing_zone(length: f64) -> Option<f64> {
+    (length > 0.0).then_some(length)
 }
 
 fn modifier_key(m: &mut Modifiers, l: &str) {
@@ -687,8 +740,9 @@ fn text_value(field: &str) -> f64 {
 fn finish(mut h: Header, mut cols: Vec<Vec<f64>>) -> Result<RawCrg, String> {
     let n = cols[0].len();
     let mut sections = h.sections.clone();
+    // the columns may come in any order: by position, or by section number
+    sections.sort_by(|a, b| a.0.total_cmp(&b.0));
     if h.raw.v_by_position {
-        sections.sort_by(|a, b| a.0.total_cmp(&b.0));
         let dmin = sections
             .windows(2)
             .map(|w| w[1].0 - w[0].0)
@@ -700,7 +754,10 @@ fn finish(mut h: Header, mut cols: Vec<Vec<f64>>) -> Result<RawCrg, String> {
     } else {
         for (i, s) in sections.iter().enumerate() {
             if s.0 != (i + 1) as f64 {
-                return Err("inconsistent long section numbers".into());
+                return Err(format!(
+                    "inconsistent long section numbers: expected 1 to {} once each",
+                    sections.len()
+                ));
             }
         }
         let first = h.raw.v_right.unwrap_or(0.0);
