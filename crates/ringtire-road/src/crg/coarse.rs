@@ -105,7 +105,7 @@ impl CoarseIndex {
                     best = c;
                 }
             }
-            return best.1 as usize;
+            return first_if_none(best.1);
         }
         let cx = fx.clamp(0.0, nx - 1.0) as isize;
         let cy = fy.clamp(0.0, ny - 1.0) as isize;
@@ -136,8 +136,14 @@ impl CoarseIndex {
                 break;
             }
         }
-        best.1 as usize
+        first_if_none(best.1)
     }
+}
+
+/// The point found, or point 0 when no distance compared (a NaN query point or reference
+/// line), where the C loop keeps its first point.
+fn first_if_none(index: u32) -> usize {
+    if index == u32::MAX { 0 } else { index as usize }
 }
 
 #[cfg(test)]
@@ -150,6 +156,15 @@ mod tests {
         assert_eq!(sampled(10), vec![0, 9]);
         assert_eq!(sampled(25), vec![0, 10, 20, 24]);
         assert_eq!(sampled(21), vec![0, 10, 20]);
+    }
+
+    #[test]
+    fn a_nan_point_finds_point_zero() {
+        let x: Vec<f64> = (0..50).map(|i| i as f64).collect();
+        let y: Vec<f64> = x.iter().map(|x| (x * 0.1).sin()).collect();
+        let index = CoarseIndex::new(&x, &y);
+        assert_eq!(index.nearest(&x, &y, f64::NAN, 1.0), 0);
+        assert_eq!(index.nearest(&x, &y, 1e300, f64::NAN), 0);
     }
 
     #[test]
