@@ -305,18 +305,7 @@ fn options_and_modifiers_match_pycrg() {
 #[test]
 fn all_four_formats_match_pycrg() {
     let dir = temp_dir("formats");
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pycrg_write.py");
-    let status = Command::new("python3")
-        .arg(&script)
-        .arg(&dir)
-        .status()
-        .unwrap_or_else(|e| {
-            panic!("cannot run python3 ({e}); the OpenCRG oracle needs python3 with pycrg==2.2.0")
-        });
-    assert!(
-        status.success(),
-        "the pycrg writer failed; install it with `pip install pycrg==2.2.0 numpy`"
-    );
+    write_synthetic(&dir);
     let mut jobs = Vec::new();
     for (k, stem) in ["synthetic", "explicit_v"].iter().enumerate() {
         for (j, fmt) in ["KRBI", "KDBI", "LRFI", "LDFI"].iter().enumerate() {
@@ -428,4 +417,88 @@ fn malformed_files_are_refused_like_pycrg() {
             .to_string();
         assert!(err.contains(expected), "{err}");
     }
+}
+
+/// Writes pycrg's synthetic files (all four formats) into `dir`.
+fn write_synthetic(dir: &Path) {
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/pycrg_write.py");
+    let status = Command::new("python3")
+        .arg(&script)
+        .arg(dir)
+        .status()
+        .unwrap_or_else(|e| {
+            panic!("cannot run python3 ({e}); the OpenCRG oracle needs python3 with pycrg==2.2.0")
+        });
+    assert!(
+        status.success(),
+        "the pycrg writer failed; install it with `pip install pycrg==2.2.0 numpy`"
+    );
+}
+
+/// Header bytes (through the `$$$$` line) and data bytes of a CRG file.
+fn split_data(bytes: &[u8]) -> (Vec<u8>, Vec<u8>) {
+    let at = (0..bytes.len() - 5)
+        .find(|&i| bytes[i] == b'\n' && bytes[i + 1..].starts_with(b"$$$$"))
+        .expect("a $$$$ line")
+        + 1;
+    let end = at + bytes[at..].iter().position(|&b| b == b'\n').unwrap() + 1;
+    (bytes[..end].to_vec(), bytes[end..].to_vec())
+}
+
+/// Data-section layouts OpenCRG reads in its own way: compact text (`KRFI`, fields run
+/// across lines), binary `L` formats (records padded to 80 bytes), a binary file without
+/// a `#:` format line, and text with mixed LF and CRLF line ends.
+#[test]
+fn data_layouts_match_pycrg() {
+    let dir = temp_dir("layouts");
+    write_synthetic(&dir);
+    let mut files = vec![edited(
+        "handmade_straight.crg",
+        &[("#:LRFI", "#:KRFI")],
+        &dir.join("compact_text.crg"),
+    )];
+    let krbi = std::fs::read(dir.join("synthetic_KRBI.crg")).unwrap();
+    let (header, data) = split_data(&krbi);
+    let header = String::from_utf8(header).unwrap();
+    // 1 phi + 1 slope + 1 banking + 27 long sections: 120-byte records, padded to 160
+    let channels = header.matches("\nD:").count();
+    let record = 4 * channels;
+    let padded: Vec<u8> = data
+        .chunks_exact(record)
+        .flat_map(|r| {
+            let mut r = r.to_vec();
+            r.resize(record.div_ceil(80) * 80, 0x7f);
+            r
+        })
+        .collect();
+    for (name, head, body) in [
+        (
+            "long_binary.crg",
+            header.replace("#:KRBI", "#:LRBI"),
+            padded,
+        ),
+        ("no_format.crg", header.replace("#:KRBI", "*:KRBI"), data),
+    ] {
+        let mut bytes = head.into_bytes();
+        bytes.extend(body);
+        std::fs::write(dir.join(name), bytes).unwrap();
+        files.push(dir.join(name));
+    }
+    let text = std::fs::read_to_string(data_dir().join("handmade_straight.crg")).unwrap();
+    let (head, body) = text.split_at(text.find("\n 0.0000000").unwrap() + 1);
+    let mixed: String = body
+        .split_inclusive('\n')
+        .enumerate()
+        .map(|(k, l)| {
+            if k % 3 == 0 {
+                l.replace('\n', "\r\n")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    std::fs::write(dir.join("mixed_line_ends.crg"), format!("{head}{mixed}")).unwrap();
+    files.push(dir.join("mixed_line_ends.crg"));
+    let jobs: Vec<(PathBuf, u64)> = files.into_iter().zip(3000..).collect();
+    report(compare_all(&jobs, 2, &dir));
 }

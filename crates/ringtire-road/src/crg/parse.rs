@@ -279,6 +279,10 @@ struct Header {
     raw: RawCrg,
     format_text: bool,
     format_double: bool,
+    /// `L` formats: each record padded to whole 80-byte lines.
+    format_long: bool,
+    /// A `#:` format line was read.
+    format_given: bool,
     channels: usize,
     phi_index: Option<usize>,
     slope_index: Option<usize>,
@@ -326,6 +330,8 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
         },
         format_text: false,
         format_double: false,
+        format_long: false,
+        format_given: false,
         channels: 0,
         phi_index: None,
         slope_index: None,
@@ -333,7 +339,6 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
         sections: Vec::new(),
         by_index: false,
     };
-    let mut format_seen = false;
     let mut by_position = false;
     let mut section = Section::None;
     let mut pos = 0usize;
@@ -406,10 +411,8 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
                     let f = &l[2..l.len().min(6)];
                     h.format_text = f.contains('F');
                     h.format_double = f.contains('D');
-                    if !f.contains('L') && h.format_text {
-                        return Err(err(line_no, "text data must be LRFI or LDFI".into()));
-                    }
-                    format_seen = true;
+                    h.format_long = f.contains('L');
+                    h.format_given = true;
                 } else if starts_with_nocase(l, "D:") {
                     define_channel(&mut h, l, &mut by_position).map_err(|m| err(line_no, m))?;
                 }
@@ -423,10 +426,12 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
             "no data section (a line of `$$$$` after the header)".into(),
         ));
     };
-    if !format_seen {
-        // the C default (dDataFormatUndefined) reads as compact binary single precision
+    if !h.format_given {
+        // the C default (dDataFormatUndefined): compact binary single precision fields,
+        // read record by record as text is (see `read_records`)
         h.format_text = false;
         h.format_double = false;
+        h.format_long = false;
     }
     if h.sections.len() < 2 {
         return Err(err(
@@ -634,62 +639,29 @@ fn read_records(h: &Header, data: &[u8]) -> Result<Vec<Vec<f64>>, String> {
         (false, true) => 8,
     };
     let mut cols: Vec<Vec<f64>> = vec![Vec::new(); nc];
-    if h.format_text {
-        let record = {
-            let r = width * nc;
-            r.div_ceil(80) * 80
-        };
-        let lines_per_record = record / 80;
+    if h.format_text || !h.format_given {
+        // Without a format line the C loader takes neither its text nor its binary path
+        // fully: records of float32 fields, each record after any line-break bytes, as
+        // many as the data hold (not the header's count).
+        let record = record_size(h, width);
         let mut pos = 0usize;
-        loop {
-            while pos < data.len() && (data[pos] == b'\n' || data[pos] == b'\r') {
-                pos += 1;
-            }
-            // the record spans `lines_per_record` lines, each ended by a line break
-            let start = pos;
-            let mut end = pos;
-            let mut complete = true;
-            for _ in 0..lines_per_record {
-                match data[end..].iter().position(|&b| b == b'\n' || b == b'\r') {
-                    Some(k) => {
-                        end += k + 1;
-                        if data[end - 1] == b'\r' && data.get(end) == Some(&b'\n') {
-                            end += 1;
-                        }
-                    }
-                    None => {
-                        complete = false;
-                        break;
-                    }
-                }
-            }
-            if !complete || start >= data.len() {
-                break;
-            }
+        while let Some((start, end)) = next_text_record(data, pos, record, h.format_long) {
             let rec = &data[start..end];
-            let mut p = 0usize;
-            let mut values = Vec::with_capacity(nc);
-            for _ in 0..nc {
-                while p < rec.len() && (rec[p] == b'\n' || rec[p] == b'\r') {
-                    p += 1;
-                }
-                if rec.len() - p < width {
-                    break;
-                }
-                let field: String = rec[p..p + width].iter().map(|&b| b as char).collect();
-                values.push(text_value(&field));
-                p += width;
-            }
-            if values.len() < nc {
+            let values = if h.format_text {
+                text_fields(rec, nc, width)
+            } else {
+                Some(binary_fields(rec, nc, h.format_double))
+            };
+            let Some(values) = values else {
                 break;
-            }
+            };
             for (c, v) in cols.iter_mut().zip(values) {
                 c.push(v);
             }
             pos = end;
         }
     } else {
-        let record = width * nc;
+        let record = record_size(h, width);
         let u_last = h
             .raw
             .u_last_header
@@ -705,18 +677,9 @@ fn read_records(h: &Header, data: &[u8]) -> Result<Vec<Vec<f64>>, String> {
             ));
         }
         for r in 0..n_expected {
-            for (c, col) in cols.iter_mut().enumerate() {
-                let at = r * record + c * width;
-                let v = if h.format_double {
-                    let mut b = [0u8; 8];
-                    b.copy_from_slice(&data[at..at + 8]);
-                    f64::from_be_bytes(b)
-                } else {
-                    let mut b = [0u8; 4];
-                    b.copy_from_slice(&data[at..at + 4]);
-                    f32::from_be_bytes(b) as f64
-                };
-                col.push(v);
+            let values = binary_fields(&data[r * record..], nc, h.format_double);
+            for (c, v) in cols.iter_mut().zip(values) {
+                c.push(v);
             }
         }
     }
@@ -724,6 +687,98 @@ fn read_records(h: &Header, data: &[u8]) -> Result<Vec<Vec<f64>>, String> {
         return Err("needs at least two data records (cross sections)".into());
     }
     Ok(cols)
+}
+
+/// Bytes per record: the channels' fields, in `L` formats rounded up to whole 80-byte
+/// lines (`calcRecordSize`). Without a format line the C loader sizes the record for
+/// 8-byte fields but reads 4-byte ones, so half of each record is skipped.
+fn record_size(h: &Header, width: usize) -> usize {
+    let field = if h.format_given { width } else { 8 };
+    let r = field * h.channels;
+    if h.format_long {
+        r.div_ceil(80) * 80
+    } else {
+        r
+    }
+}
+
+fn is_line_break(b: u8) -> bool {
+    b == b'\n' || b == b'\r'
+}
+
+/// The next text record from `pos` as (start, end), after the line breaks before it: in
+/// `L` formats `record / 80` lines, each ended by a line break (a last line without one
+/// is no record); in compact (`K`) formats the next `record` bytes, across lines.
+fn next_text_record(
+    data: &[u8],
+    mut pos: usize,
+    record: usize,
+    long: bool,
+) -> Option<(usize, usize)> {
+    while pos < data.len() && is_line_break(data[pos]) {
+        pos += 1;
+    }
+    if pos >= data.len() {
+        return None;
+    }
+    if !long {
+        return (data.len() - pos >= record).then_some((pos, pos + record));
+    }
+    let mut end = pos;
+    for _ in 0..record / 80 {
+        end = line_end(data, end, record)?;
+    }
+    Some((pos, end))
+}
+
+/// One past the break that ends the text line at `pos`, as `getNextRecord` finds it: the
+/// later of the first `\n` and the first `\r` within the next two records' bytes (a NUL
+/// byte ends the search). So `\r\n` ends a line after its `\n`, and where a line ending
+/// in `\n` is followed by one ending in `\r\n`, the two read as one line.
+fn line_end(data: &[u8], pos: usize, record: usize) -> Option<usize> {
+    let window = &data[pos..data.len().min(pos + 2 * record)];
+    let window = &window[..window.iter().position(|&b| b == 0).unwrap_or(window.len())];
+    let lf = window.iter().position(|&b| b == b'\n');
+    let cr = window.iter().position(|&b| b == b'\r');
+    let k = match (lf, cr) {
+        (Some(lf), Some(cr)) => lf.max(cr),
+        (lf, cr) => lf.or(cr)?,
+    };
+    Some(pos + k + 1)
+}
+
+/// The `nc` fields of a text record, each after any line breaks; `None` when the record
+/// ends before the last field (OpenCRG then stops reading: the data end there).
+fn text_fields(rec: &[u8], nc: usize, width: usize) -> Option<Vec<f64>> {
+    let mut p = 0usize;
+    let mut values = Vec::with_capacity(nc);
+    for _ in 0..nc {
+        while p < rec.len() && is_line_break(rec[p]) {
+            p += 1;
+        }
+        if rec.len() - p < width {
+            return None;
+        }
+        let field: String = rec[p..p + width].iter().map(|&b| b as char).collect();
+        values.push(text_value(&field));
+        p += width;
+    }
+    Some(values)
+}
+
+/// The first `nc` big-endian binary fields of a record (float32 or, `double`, float64).
+fn binary_fields(rec: &[u8], nc: usize, double: bool) -> Vec<f64> {
+    if double {
+        rec.chunks_exact(8)
+            .take(nc)
+            .map(|b| f64::from_be_bytes(b.try_into().expect("8 bytes")))
+            .collect()
+    } else {
+        rec.chunks_exact(4)
+            .take(nc)
+            .map(|b| f32::from_be_bytes(b.try_into().expect("4 bytes")) as f64)
+            .collect()
+    }
 }
 
 /// One text field: a number, NaN for any field with other characters, 0 for `**unused**`.
