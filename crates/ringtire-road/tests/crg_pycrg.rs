@@ -330,8 +330,9 @@ fn edited(name: &str, edits: &[(&str, &str)], out: &Path) -> PathBuf {
 }
 
 /// Header variants both libraries read: long sections numbered out of order,
-/// LONG_SECTION_V_RIGHT > LONG_SECTION_V_LEFT with explicit positions and banking, and
-/// smoothing zones that are not > 0 (ignored).
+/// LONG_SECTION_V_RIGHT > LONG_SECTION_V_LEFT with explicit positions and banking,
+/// smoothing zones that are not > 0 (ignored), and a missing LONG_SECTION_V_RIGHT or
+/// _V_LEFT (the core area's bound is then 0, not the outermost long section).
 #[test]
 fn header_edge_cases_match_pycrg() {
     let dir = temp_dir("edges");
@@ -339,7 +340,7 @@ fn header_edge_cases_match_pycrg() {
     let banked = "handmade_curved_banked_sloped.crg";
     let smooth =
         "$ROAD_CRG_OPTS\nBORDER_SMOOTH_UBEG = 0.0\nBORDER_SMOOTH_UEND = -1.0\n$\n$KD_Definition";
-    let cases: [(&str, Vec<(&str, &str)>); 4] = [
+    let cases: [(&str, Vec<(&str, &str)>); 7] = [
         (
             straight,
             vec![(
@@ -362,6 +363,15 @@ fn header_edge_cases_match_pycrg() {
         ),
         (straight, vec![("$KD_Definition", smooth)]),
         (banked, vec![("$KD_Definition", smooth)]),
+        (banked, vec![("LONG_SECTION_V_RIGHT     =-1.50", "")]),
+        (banked, vec![("LONG_SECTION_V_LEFT      = 1.50", "")]),
+        (
+            "handmade_straight_minimalist.crg",
+            vec![(
+                "$KD_Definition",
+                "$ROAD_CRG_OPTS\nBORDER_MODE_V = 0\n$\n$KD_Definition",
+            )],
+        ),
     ];
     let jobs: Vec<(PathBuf, u64)> = cases
         .iter()

@@ -140,9 +140,11 @@ impl CrgRoad {
         (self.u_first, self.u_last)
     }
 
-    /// Range of v [m].
+    /// v of the outermost long sections [m] (what `pycrg`'s `v_range` reports). The core
+    /// area the border modes start from is the header's `LONG_SECTION_V_RIGHT` to
+    /// `…_V_LEFT`, each 0 when absent, as in the C library.
     pub fn v_range(&self) -> (f64, f64) {
-        (self.v_first, self.v_last)
+        (self.v[0], self.v[self.v.len() - 1])
     }
 
     /// Road height at (u, v) [m]; NaN where the library gives no value (border mode 0,

@@ -119,30 +119,28 @@ pub(super) fn build(mut raw: RawCrg) -> CrgRoad {
     road
 }
 
-/// v range and increment as the C library keeps them.
+/// The v core area's bounds and the v increment as the C library keeps them: the header's
+/// `LONG_SECTION_V_RIGHT` and `…_V_LEFT`, each 0 when absent (not the outermost long
+/// sections), except that equidistant explicit positions set the right bound to the
+/// first position and the increment to their spacing.
 fn v_extent(raw: &RawCrg) -> (f64, f64, f64) {
     let n = raw.v.len();
-    if raw.v_by_position {
-        let d: Vec<f64> = raw.v.windows(2).map(|w| w[1] - w[0]).collect();
-        let (dmin, dmax) = d
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                (a.min(x), b.max(x))
-            });
-        let constant = (dmax - dmin) / dmin < 1e-3;
-        let first = if constant {
-            raw.v[0]
-        } else {
-            raw.v_right.unwrap_or(raw.v[0])
-        };
-        let dv = if constant {
-            (raw.v[n - 1] - raw.v[0]) / (n - 1) as f64
-        } else {
-            raw.dv
-        };
-        (first, raw.v_left.unwrap_or(raw.v[n - 1]), dv)
+    let right = raw.v_right.unwrap_or(0.0);
+    let left = raw.v_left.unwrap_or(0.0);
+    if !raw.v_by_position {
+        return (right, left, raw.dv);
+    }
+    let (dmin, dmax) = raw
+        .v
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), d| {
+            (a.min(d), b.max(d))
+        });
+    if (dmax - dmin) / dmin < 1e-3 {
+        (raw.v[0], left, (raw.v[n - 1] - raw.v[0]) / (n - 1) as f64)
     } else {
-        (raw.v[0], raw.v_left.unwrap_or(raw.v[n - 1]), raw.dv)
+        (right, left, raw.dv)
     }
 }
 
