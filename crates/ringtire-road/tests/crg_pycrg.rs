@@ -331,8 +331,9 @@ fn edited(name: &str, edits: &[(&str, &str)], out: &Path) -> PathBuf {
 
 /// Header variants both libraries read: long sections numbered out of order,
 /// LONG_SECTION_V_RIGHT > LONG_SECTION_V_LEFT with explicit positions and banking,
-/// smoothing zones that are not > 0 (ignored), and a missing LONG_SECTION_V_RIGHT or
-/// _V_LEFT (the core area's bound is then 0, not the outermost long section).
+/// smoothing zones that are not > 0 (ignored), a missing LONG_SECTION_V_RIGHT or _V_LEFT
+/// (the core area's bound is then 0, not the outermost long section), and channel
+/// definitions with a wrong unit (skipped: the columns after them shift).
 #[test]
 fn header_edge_cases_match_pycrg() {
     let dir = temp_dir("edges");
@@ -340,7 +341,7 @@ fn header_edge_cases_match_pycrg() {
     let banked = "handmade_curved_banked_sloped.crg";
     let smooth =
         "$ROAD_CRG_OPTS\nBORDER_SMOOTH_UBEG = 0.0\nBORDER_SMOOTH_UEND = -1.0\n$\n$KD_Definition";
-    let cases: [(&str, Vec<(&str, &str)>); 7] = [
+    let cases: [(&str, Vec<(&str, &str)>); 9] = [
         (
             straight,
             vec![(
@@ -365,6 +366,17 @@ fn header_edge_cases_match_pycrg() {
         (banked, vec![("$KD_Definition", smooth)]),
         (banked, vec![("LONG_SECTION_V_RIGHT     =-1.50", "")]),
         (banked, vec![("LONG_SECTION_V_LEFT      = 1.50", "")]),
+        (
+            banked,
+            vec![("D:reference line phi,rad", "D:reference line phi,deg")],
+        ),
+        (
+            banked,
+            vec![(
+                "D:long section at v =  1.000,m",
+                "D:long section at v =  1.000,cm",
+            )],
+        ),
         (
             "handmade_straight_minimalist.crg",
             vec![(

@@ -588,42 +588,53 @@ fn modifier_key(m: &mut Modifiers, l: &str) {
     }
 }
 
+/// Registers a `D:` channel definition (one data column). A definition OpenCRG's loader
+/// cannot parse (a long section with `at v` but no `=`, or without the unit `m`; a
+/// reference line phi, banking or slope channel without its unit `rad` or `m/m`; an
+/// unknown reference line channel) is skipped as the loader skips it: it takes no column,
+/// so the columns after it shift.
 fn define_channel(h: &mut Header, l: &str, by_position: &mut bool) -> Result<(), String> {
     let index = h.channels;
     if let Some(rest) = find_token(l, "long section") {
-        let (pos_text, explicit) = match find_token(rest, "at v ") {
-            Some(at) => (
-                find_token(at, "=").ok_or("illegal long section position")?,
-                true,
-            ),
-            None => (rest, false),
-        };
-        if explicit {
+        let at = find_token(rest, "at v ");
+        if at.is_some() {
             *by_position = true;
         } else {
             h.by_index = true;
         }
-        let unit = find_token(pos_text, ",").ok_or("could not identify long section unit")?;
-        if !unit.starts_with('m') {
-            return Err("wrong long section unit (expected m)".into());
+        let Some(pos_text) = at.map_or(Some(rest), |at| find_token(at, "=")) else {
+            return Ok(());
+        };
+        if !find_token(pos_text, ",").is_some_and(|unit| unit.starts_with('m')) {
+            return Ok(());
         }
         h.sections.push((atof(pos_text), index));
     } else if let Some(rest) = find_token(l, "reference line") {
-        if find_token(rest, "x").is_some()
-            || find_token(rest, "y").is_some()
-            || find_token(rest, "u").is_some()
+        if ["x", "y", "u"]
+            .iter()
+            .any(|c| find_token(rest, c).is_some())
         {
-            return Err("reference line x, y or u channels are not supported (use phi)".into());
+            return Err(format!(
+                "`{l}`: reference line x, y or u channels are not supported (phi, slope \
+                 and banking are)"
+            ));
         }
-        if find_token(rest, "phi").is_some() {
-            h.phi_index = Some(index);
-        } else if find_token(rest, "banking").is_some() {
-            h.bank_index = Some(index);
-        } else if find_token(rest, "slope").is_some() {
-            h.slope_index = Some(index);
-        } else {
-            return Err(format!("unknown channel definition `{l}`"));
+        let channels = [
+            ("phi", "rad", &mut h.phi_index),
+            ("banking", "m/m", &mut h.bank_index),
+            ("slope", "m/m", &mut h.slope_index),
+        ];
+        let found = channels
+            .into_iter()
+            .find_map(|(name, unit, slot)| find_token(rest, name).map(|after| (slot, after, unit)));
+        let Some((slot, after, unit)) = found else {
+            return Ok(());
+        };
+        let unit_given = find_token(after, ",").is_some_and(|u| find_token(u, unit).is_some());
+        if !unit_given {
+            return Ok(());
         }
+        *slot = Some(index);
     }
     h.channels += 1;
     Ok(())
