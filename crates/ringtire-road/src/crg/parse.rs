@@ -344,6 +344,8 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
     let mut pos = 0usize;
     let mut line_no = 0usize;
     let mut data_start = None;
+    // first line where a `$…` tag ended an unterminated section instead of starting one
+    let mut swallowed_tag: Option<usize> = None;
     while pos < bytes.len() {
         let n = next_line(&bytes[pos..]);
         let raw_line = &bytes[pos..pos + n];
@@ -402,7 +404,13 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
                     None => {}
                 }
             }
-            _ if l.starts_with('$') => section = Section::None,
+            _ if l.starts_with('$') => {
+                // a section tag here only ends the open section, as in OpenCRG
+                if l.len() > 1 && !l.starts_with("$!") && swallowed_tag.is_none() {
+                    swallowed_tag = Some(line_no);
+                }
+                section = Section::None;
+            }
             Section::Road => road_key(&mut h.raw, l),
             Section::Options => option_key(&mut h.raw.options, l),
             Section::Modifiers => modifier_key(&mut h.raw.modifiers, l),
@@ -423,7 +431,10 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
     let Some(start) = data_start else {
         return Err(err(
             0,
-            "no data section (a line of `$$$$` after the header)".into(),
+            format!(
+                "no data section (a line of `$$$$` after the header){}",
+                unterminated_hint(swallowed_tag)
+            ),
         ));
     };
     if !h.format_given {
@@ -436,7 +447,10 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
     if h.sections.len() < 2 {
         return Err(err(
             0,
-            "needs at least two long sections (`D:long section ...`)".into(),
+            format!(
+                "needs at least two long sections (`D:long section ...`){}",
+                unterminated_hint(swallowed_tag)
+            ),
         ));
     }
     if by_position && h.by_index {
@@ -450,6 +464,17 @@ pub fn parse(bytes: &[u8], path: &Path) -> Result<RawCrg, RoadError> {
     let raw = finish(h, records).map_err(|m| err(0, m))?;
     raw.modifiers.check().map_err(|m| err(0, m))?;
     Ok(raw)
+}
+
+/// The hint for an error that follows a section tag read as the end of the section
+/// before it (a missing `$` line).
+fn unterminated_hint(swallowed_tag: Option<usize>) -> String {
+    swallowed_tag.map_or(String::new(), |line| {
+        format!(
+            "; the `$` tag at line {line} only ends the section before it (OpenCRG needs a \
+             `$` line to end a section before the next one starts)"
+        )
+    })
 }
 
 fn road_key(raw: &mut RawCrg, l: &str) {
@@ -876,6 +901,18 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(err.contains("needs 1001"), "{err}");
+    }
+
+    #[test]
+    fn a_missing_section_end_is_named() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../data/crg/handmade_straight_minimalist.crg");
+        let text = std::fs::read_to_string(&path).expect("the sample is in data/crg");
+        for (from, to) in [("$\n$$$$", "$$$$"), ("0.50\n$\n", "0.50\n")] {
+            let cut = text.replacen(from, to, 1);
+            let err = parse(cut.as_bytes(), &path).unwrap_err().to_string();
+            assert!(err.contains("only ends the section before it"), "{err}");
+        }
     }
 
     #[test]
