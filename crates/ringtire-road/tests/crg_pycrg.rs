@@ -332,7 +332,8 @@ fn edited(name: &str, edits: &[(&str, &str)], out: &Path) -> PathBuf {
 /// Header variants both libraries read: long sections numbered out of order,
 /// LONG_SECTION_V_RIGHT > LONG_SECTION_V_LEFT with explicit positions and banking,
 /// smoothing zones that are not > 0 (ignored), a missing LONG_SECTION_V_RIGHT or _V_LEFT
-/// (the core area's bound is then 0, not the outermost long section), and channel
+/// (the core area's bound is then 0, not the outermost long section; also in repeat
+/// mode, where the zero-width core area divides by 0), and channel
 /// definitions with a wrong unit (skipped: the columns after them shift).
 #[test]
 fn header_edge_cases_match_pycrg() {
@@ -341,7 +342,7 @@ fn header_edge_cases_match_pycrg() {
     let banked = "handmade_curved_banked_sloped.crg";
     let smooth =
         "$ROAD_CRG_OPTS\nBORDER_SMOOTH_UBEG = 0.0\nBORDER_SMOOTH_UEND = -1.0\n$\n$KD_Definition";
-    let cases: [(&str, Vec<(&str, &str)>); 9] = [
+    let cases: [(&str, Vec<(&str, &str)>); 10] = [
         (
             straight,
             vec![(
@@ -382,6 +383,13 @@ fn header_edge_cases_match_pycrg() {
             vec![(
                 "$KD_Definition",
                 "$ROAD_CRG_OPTS\nBORDER_MODE_V = 0\n$\n$KD_Definition",
+            )],
+        ),
+        (
+            "handmade_straight_minimalist.crg",
+            vec![(
+                "$KD_Definition",
+                "$ROAD_CRG_OPTS\nBORDER_MODE_V = 3\n$\n$KD_Definition",
             )],
         ),
     ];

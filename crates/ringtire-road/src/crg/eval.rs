@@ -11,6 +11,13 @@ const EX_KEEP: u8 = 2;
 const REPEAT: u8 = 3;
 const REFLECT: u8 = 4;
 
+/// C's `(size_t)` of a non-negative double as x86-64 computes it: NaN (repeat mode on a
+/// zero-width core area divides by 0) gives an index past every grid, so the
+/// interpolation takes the last interval.
+fn c_index(x: f64) -> usize {
+    if x.is_nan() { usize::MAX } else { x as usize }
+}
+
 impl CrgRoad {
     /// u wrapped onto a closed track when the option asks for it (`crgEvalu2uvalid`).
     #[inline]
@@ -92,7 +99,7 @@ impl CrgRoad {
             if frac_u < 0.0 {
                 frac_u = 0.0;
             }
-            index_u = frac_u as usize;
+            index_u = c_index(frac_u);
             if index_u >= self.nu - 1 {
                 index_u = self.nu - 2;
                 frac_u = 1.0;
@@ -145,7 +152,7 @@ impl CrgRoad {
                 if frac_v < 0.0 {
                     frac_v = 0.0;
                 }
-                index_v = frac_v as usize;
+                index_v = c_index(frac_v);
                 if index_v >= nv - 1 {
                     index_v = nv - 2;
                     frac_v = 1.0;
