@@ -199,10 +199,8 @@ pub struct Vehicle<T: Tire> {
     /// The compliances' input forces (Fx, Fy, Mz) [N, N, N m] of the last step's evaluation
     /// and that step [s] (for the lag's linearly varying input).
     compliance_input: Option<([Vec3; 4], f64)>,
-    lifted: [bool; 4],
-    /// Per wheel: the rim bottomed at the last step's start (`ContactOutput::bottomed`).
-    bottomed: [bool; 4],
-    /// Per wheel: the times it left the ground, and its rim bottomed.
+    /// Per wheel: off the ground, and its rim bottomed (`ContactOutput::bottomed`), at the
+    /// last step's start, with the times each began.
     lift_offs: [EventLog; 4],
     bottomings: [EventLog; 4],
     /// Whether a step already needed more than [`MAX_SUBSTEPS`] (warned once).
@@ -557,8 +555,6 @@ impl<T: Tire> Vehicle<T> {
             kick_accel: (Vec3::zeros(), Vec3::zeros()),
             spin_history: None,
             compliance_input: None,
-            lifted: [false; 4],
-            bottomed: [false; 4],
             lift_offs: [EventLog::default(); 4],
             bottomings: [EventLog::default(); 4],
             substeps_capped: false,
@@ -865,7 +861,7 @@ impl<T: Tire> Vehicle<T> {
                 // the update is implicit Euler with the forcing at the end of the step,
                 // which removes the lag of h that a held forcing gives the spin.
                 // Not across a lift-off or touchdown (the torque jumps there).
-                let touch_changed = (out.contact.fz <= 0.0) != self.lifted[i];
+                let touch_changed = (out.contact.fz <= 0.0) != self.lift_offs[i].holds();
                 let drift = match self.spin_history {
                     Some((torque, spin, h_last)) if !touch_changed => {
                         (t_tire - torque[i] - self.spin_stiffness[i] * (st.spin[i] - spin[i]))
@@ -1235,7 +1231,7 @@ impl<T: Tire> Vehicle<T> {
         let input_rate = match self.compliance_input {
             Some((last, h_last)) if n == 0 => std::array::from_fn(|i| {
                 // held across a lift-off or touchdown (the forces jump there)
-                if (ev.tire[i].contact.fz <= 0.0) == self.lifted[i] {
+                if (ev.tire[i].contact.fz <= 0.0) == self.lift_offs[i].holds() {
                     (compliance_input[i] - last[i]) / h_last
                 } else {
                     Vec3::zeros()
@@ -1274,15 +1270,8 @@ impl<T: Tire> Vehicle<T> {
         );
         for i in 0..4 {
             let off = ev.tire[i].contact.fz <= 0.0;
-            if off && !self.lifted[i] {
-                self.lift_offs[i].record(self.sample_time);
-            }
-            self.lifted[i] = off;
-            let bottomed = ev.tire[i].contact.bottomed;
-            if bottomed && !self.bottomed[i] {
-                self.bottomings[i].record(self.sample_time);
-            }
-            self.bottomed[i] = bottomed;
+            self.lift_offs[i].note(off, self.sample_time);
+            self.bottomings[i].note(ev.tire[i].contact.bottomed, self.sample_time);
         }
         let yaw = self.state.q_EB.euler_angles().2;
         let jump = yaw - self.last_yaw;

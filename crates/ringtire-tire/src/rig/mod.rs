@@ -75,10 +75,9 @@ pub struct Rig<T: Tire> {
     time: f64,
     locked: bool,
     integrator: Rk4,
-    /// What the tyre evaluations of the current step saw, and what the last step saw
-    /// (each change from clear to off the road or bottomed is an event).
+    /// What the tyre evaluations of the current step saw; after each step, whether the
+    /// tyre was off the road and the rim bottomed, with the times each began.
     seen: Cell<RoadEvents>,
-    last_seen: RoadEvents,
     lift_offs: EventLog,
     bottomings: EventLog,
     warnings: Vec<String>,
@@ -191,7 +190,6 @@ impl<T: Tire> Rig<T> {
             locked: false,
             integrator: Rk4::new(n),
             seen: Cell::new(RoadEvents::default()),
-            last_seen: RoadEvents::default(),
             lift_offs: EventLog::default(),
             bottomings: EventLog::default(),
             warnings: Vec::new(),
@@ -396,17 +394,11 @@ impl<T: Tire> Rig<T> {
         finite
     }
 
-    /// Record an event when the step from `t` [s] took the tyre off the road or bottomed
-    /// the rim and the step before did not.
+    /// Note whether the step from `t` [s] had the tyre off the road or the rim bottomed.
     fn note_road_events(&mut self, t: f64) {
         let seen = self.seen.take();
-        if seen.off_road && !self.last_seen.off_road {
-            self.lift_offs.record(t);
-        }
-        if seen.bottomed && !self.last_seen.bottomed {
-            self.bottomings.record(t);
-        }
-        self.last_seen = seen;
+        self.lift_offs.note(seen.off_road, t);
+        self.bottomings.note(seen.bottomed, t);
     }
 
     /// Integrate from the current time to `to` with no schedule row inside: one RK4 step,
