@@ -57,15 +57,17 @@ pub enum SimError {
     },
     /// The memory for the recording cannot be had.
     #[error(
-        "cannot hold the recording of {samples} samples × {channels} channels ({}): {reason}; \
-         shorten scenario.duration_s or lower scenario.output_rate_hz",
-        gigabytes(*samples, *channels)
+        "cannot hold the recording of {samples} samples × {channels} channels ({:.1} GB): \
+         {reason}; shorten scenario.duration_s or lower scenario.output_rate_hz",
+        bytes / 1e9
     )]
     Recording {
         /// Samples per channel.
         samples: usize,
         /// Channels recorded.
         channels: usize,
+        /// Its size, the time and every channel [bytes].
+        bytes: f64,
         /// What the allocator said.
         reason: String,
     },
@@ -90,10 +92,4 @@ impl SimError {
             source,
         }
     }
-}
-
-/// The size of a recording of `samples` × (`channels` + time) values, "12.3 GB".
-fn gigabytes(samples: usize, channels: usize) -> String {
-    let bytes = samples as f64 * (channels + 1) as f64 * std::mem::size_of::<f64>() as f64;
-    format!("{:.1} GB", bytes / 1e9)
 }

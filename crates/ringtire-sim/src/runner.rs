@@ -109,14 +109,16 @@ pub fn run<E: Experiment + ?Sized>(
 ) -> Result<RunOutput, SimError> {
     let channels = experiment.channels();
     let (samples, count) = (steps / decimation + 1, channels.len());
+    let bytes = samples as f64 * (count + 1) as f64 * std::mem::size_of::<f64>() as f64;
     let too_large = |reason: String| SimError::Recording {
         samples,
         channels: count,
+        bytes,
         reason,
     };
     // A bound that holds whatever the operating system promises (with overcommit, a
     // reservation of any size may succeed and fail only when written).
-    if samples as f64 * (count + 1) as f64 * 8.0 > MAX_RECORDING_BYTES {
+    if bytes > MAX_RECORDING_BYTES {
         return Err(too_large(format!(
             "more than the {:.0} GB a recording may take",
             MAX_RECORDING_BYTES / 1e9
