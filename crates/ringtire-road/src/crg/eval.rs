@@ -288,8 +288,9 @@ impl CrgRoad {
                 Some(b) => b[index_u] + frac_u * (b[index_u + 1] - b[index_u]),
                 None => self.bank_first,
             };
-            // clipped to the v range as the C code does it (first the lower, then the upper
-            // bound), which also holds when LONG_SECTION_V_RIGHT > LONG_SECTION_V_LEFT
+            // clipped to the v range as the C code does it: the lower bound tested first,
+            // the upper only above it (no panic, and pycrg's values, when
+            // LONG_SECTION_V_RIGHT > LONG_SECTION_V_LEFT)
             let v_bank = if v < self.v_first {
                 self.v_first
             } else if v > self.v_last {
