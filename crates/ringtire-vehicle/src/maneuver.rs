@@ -191,6 +191,25 @@ fn step_table(key: &str, start: f64, ramp: f64, value: f64) -> Result<Table, Veh
     )
 }
 
+/// The first of the `(key, value)` pairs whose value is not finite and ≥ 0, as an error
+/// that expects `expected`.
+fn non_negative<'a>(
+    values: impl IntoIterator<Item = (&'a str, f64)>,
+    expected: &str,
+) -> Result<(), VehicleError> {
+    match values
+        .into_iter()
+        .find(|(_, v)| !(v.is_finite() && *v >= 0.0))
+    {
+        Some((key, value)) => Err(VehicleError::BadParameter {
+            key: key.into(),
+            value,
+            expected: expected.into(),
+        }),
+        None => Ok(()),
+    }
+}
+
 /// Value of a schedule at `t`.
 fn linear(t_table: &Table, t: f64) -> f64 {
     t_table.value(t)
@@ -313,13 +332,12 @@ impl Maneuver {
             BrakeInput::Step { pressure_bar, .. } => std::slice::from_ref(pressure_bar),
             BrakeInput::Table { pressure_bar, .. } => pressure_bar,
         };
-        if let Some(&p) = pressures.iter().find(|p| !(p.is_finite() && **p >= 0.0)) {
-            return Err(VehicleError::BadParameter {
-                key: "maneuver.brake.pressure_bar".into(),
-                value: p,
-                expected: "finite pressures >= 0 (the line pressure of the master cylinder)".into(),
-            });
-        }
+        non_negative(
+            pressures
+                .iter()
+                .map(|&p| ("maneuver.brake.pressure_bar", p)),
+            "finite pressures >= 0 (the line pressure of the master cylinder)",
+        )?;
         let brake = match &config.brake {
             BrakeInput::None => step_table("maneuver.brake", 0.0, 1.0, 0.0)?,
             BrakeInput::Step {
@@ -347,23 +365,19 @@ impl Maneuver {
         // The driveline has no reverse gear: the controller can only drive forwards.
         let speeds: &[(&str, f64)] = match &config.speed {
             SpeedInput::None | SpeedInput::Hold => &[],
-            SpeedInput::Target { speed_kmh } => &[("speed_kmh", *speed_kmh)],
+            SpeedInput::Target { speed_kmh } => &[("maneuver.speed.speed_kmh", *speed_kmh)],
             SpeedInput::Ramp {
                 accel_mps2,
                 max_speed_kmh,
             } => &[
-                ("accel_mps2", *accel_mps2),
-                ("max_speed_kmh", *max_speed_kmh),
+                ("maneuver.speed.accel_mps2", *accel_mps2),
+                ("maneuver.speed.max_speed_kmh", *max_speed_kmh),
             ],
         };
-        if let Some(&(key, value)) = speeds.iter().find(|(_, v)| !(v.is_finite() && *v >= 0.0)) {
-            return Err(VehicleError::BadParameter {
-                key: format!("maneuver.speed.{key}"),
-                value,
-                expected: "finite, and a speed >= 0 (the six-speed automatic has no reverse)"
-                    .into(),
-            });
-        }
+        non_negative(
+            speeds.iter().copied(),
+            "finite, and a speed >= 0 (the six-speed automatic has no reverse)",
+        )?;
         Ok(Self {
             steering,
             brake,
