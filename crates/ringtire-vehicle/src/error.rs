@@ -42,12 +42,18 @@ pub enum VehicleError {
     /// The static equilibrium could not be found (e.g. a tire that carries no load).
     #[error("static equilibrium not found: {0}")]
     NoEquilibrium(String),
-    /// The state became non-finite during a run (the message names the step and time).
-    #[error("state became non-finite at t = {time_s} s: {what}")]
+    /// The state became non-finite during a run: the integration diverged.
+    #[error(
+        "the {what} became non-finite at t = {time_s:.6} s: the integration diverged; a step \
+         shorter than {step_s} s helps where the tires' fast states outrun it (rigid-ring \
+         tires at high speed or light load: docs/vehicle.md, \"Why the step stays at 2 ms\")"
+    )]
     NonFinite {
         /// Simulated time [s].
         time_s: f64,
         /// Which quantity.
         what: String,
+        /// The step [s].
+        step_s: f64,
     },
 }

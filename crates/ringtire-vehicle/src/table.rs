@@ -122,7 +122,8 @@ impl Table {
     #[inline(always)]
     pub fn eval(&self, x: f64) -> (f64, f64) {
         let [lo, hi] = self.ends;
-        if x <= lo[0] {
+        // below the data, or NaN (which stays NaN in the value)
+        if !(x > lo[0]) {
             return (lo[1] + lo[2] * (x - lo[0]), lo[2]);
         }
         if x >= hi[0] {
@@ -213,6 +214,17 @@ mod tests {
                 (y - 2.0 * x).abs() < 1e-12 && (dy - 2.0).abs() < 1e-12,
                 "x {x}"
             );
+        }
+    }
+
+    #[test]
+    fn nan_gives_a_nan_value_not_a_panic() {
+        // equally spaced (the indexed lookup) and unequally spaced (the search)
+        for x in [vec![0.0, 1.0, 2.0, 3.0], vec![0.0, 0.5, 2.0, 3.0]] {
+            let t = Table::new("t", x, vec![0.0, 1.0, 4.0, 9.0]).unwrap();
+            assert!(t.value(f64::NAN).is_nan());
+            let [(y, _)] = Table::eval_shared(&[t], f64::NAN);
+            assert!(y.is_nan());
         }
     }
 

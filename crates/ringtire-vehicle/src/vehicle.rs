@@ -1282,7 +1282,7 @@ impl<T: Tire> Vehicle<T> {
         }
         self.last_yaw = yaw;
         self.yaw_of = Some(self.state.q_EB);
-        self.check_finite()
+        self.check_finite(h)
     }
 
     /// Advance wheel `i`'s tire state, rim spin and travel over `h` (RK4 on
@@ -1374,7 +1374,8 @@ impl<T: Tire> Vehicle<T> {
         }
     }
 
-    fn check_finite(&self) -> Result<(), VehicleError> {
+    /// An error when the state after a step of `h` [s] is not finite.
+    fn check_finite(&self, h: f64) -> Result<(), VehicleError> {
         let st = &self.state;
         let ok = st
             .p_E
@@ -1395,6 +1396,7 @@ impl<T: Tire> Vehicle<T> {
             Err(VehicleError::NonFinite {
                 time_s: self.time,
                 what: "chassis state".into(),
+                step_s: h,
             })
         }
     }

@@ -1,7 +1,8 @@
 //! The vehicle on four rigid-ring tires at its 2 ms step (`docs/vehicle.md`, integration):
 //! halving the step changes the response by < 1 % RMS, a locked wheel stays locked, and a
 //! rough-road run with the 3D enveloping model (road planes at RK4's stage positions)
-//! stays finite, and the bench's rough-road run follows a 0.25 ms reference.
+//! stays finite, the bench's rough-road run follows a 0.25 ms reference, and a step too
+//! long for the tires is an error.
 
 mod common;
 
@@ -191,6 +192,26 @@ fn a_rough_road_run_with_enveloping_stays_finite() {
     );
     let speed = v.measurements().speed;
     assert!((speed - 80.0 / 3.6).abs() < 3.0, "speed {speed}");
+}
+
+/// Too long a step for the tires diverges into an error that says so, not a panic: at
+/// 300 km/h the rigid ring's slip lags outrun RK4 at 2 ms within a tenth of a second (the
+/// first NaN used to reach a suspension table's lookup and index out of bounds there);
+/// 1 ms runs.
+#[test]
+fn a_diverging_run_is_an_error_that_names_the_step() {
+    let run = |h: f64| {
+        let mut v = ring_vehicle(300.0 / 3.6);
+        (0..(0.5 / h).round() as usize).try_for_each(|_| v.step(h, &Controls::default(), &flat()))
+    };
+    let message = run(STEP_S)
+        .expect_err("2 ms diverges at 300 km/h")
+        .to_string();
+    assert!(
+        message.contains("non-finite") && message.contains("step shorter than 0.002 s"),
+        "{message}"
+    );
+    run(1e-3).expect("1 ms runs at 300 km/h");
 }
 
 /// Sampling period of the rough-road comparison [s] (a whole number of both steps).
