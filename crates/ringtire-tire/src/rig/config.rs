@@ -316,12 +316,14 @@ impl RigConfig {
         if self.brake_torque_nm.any(|v| v < 0.0) {
             return Err(err("brake_torque_nm", "brake torque capacity must be ≥ 0"));
         }
-        if self.slip_angle_deg.any(|v| v.abs() >= 89.0) || self.camber_deg.any(|v| v.abs() >= 60.0)
-        {
+        if self.slip_angle_deg.any(|v| v.abs() >= 89.0) {
             return Err(err(
                 "slip_angle_deg",
-                "slip angle must be within ±89°, camber within ±60°",
+                "slip angle must be below 89° in size",
             ));
+        }
+        if self.camber_deg.any(|v| v.abs() >= 60.0) {
+            return Err(err("camber_deg", "camber must be below 60° in size"));
         }
         let support = match (&self.fz_n, &self.axle_height_m) {
             (Some(fz), None) => {
@@ -460,5 +462,15 @@ mod tests {
         )
         .unwrap();
         assert!(matches!(c.validate(), Ok(AxleSupport::Load(_))));
+    }
+
+    #[test]
+    fn an_angle_out_of_range_is_an_error_naming_its_key() {
+        for (key, value) in [("slip_angle_deg", 89.0), ("camber_deg", -60.0)] {
+            let text = format!("speed_kmh = 39.0\nfz_n = 4000.0\n{key} = {value}");
+            let c: RigConfig = toml::from_str(&text).unwrap();
+            let message = c.validate().unwrap_err().to_string();
+            assert!(message.contains(&format!("rig.{key}")), "{message}");
+        }
     }
 }
