@@ -191,23 +191,48 @@ fn step_table(key: &str, start: f64, ramp: f64, value: f64) -> Result<Table, Veh
     )
 }
 
-/// The first of the `(key, value)` pairs whose value is not finite and ≥ 0, as an error
-/// that expects `expected`.
-fn non_negative<'a>(
-    values: impl IntoIterator<Item = (&'a str, f64)>,
+/// The first of the `(key, value, valid)` checks that fails, as an error that expects
+/// `expected`.
+fn require<'a>(
+    checks: impl IntoIterator<Item = (&'a str, f64, bool)>,
     expected: &str,
 ) -> Result<(), VehicleError> {
-    match values
-        .into_iter()
-        .find(|(_, v)| !(v.is_finite() && *v >= 0.0))
-    {
-        Some((key, value)) => Err(VehicleError::BadParameter {
+    match checks.into_iter().find(|(_, _, valid)| !valid) {
+        Some((key, value, _)) => Err(VehicleError::BadParameter {
             key: key.into(),
             value,
             expected: expected.into(),
         }),
         None => Ok(()),
     }
+}
+
+/// [`require`] that each `(key, value)` is finite and ≥ 0.
+fn non_negative<'a>(
+    values: impl IntoIterator<Item = (&'a str, f64)>,
+    expected: &str,
+) -> Result<(), VehicleError> {
+    let checks = values
+        .into_iter()
+        .map(|(k, v)| (k, v, v.is_finite() && v >= 0.0));
+    require(checks, expected)
+}
+
+/// [`require`] that each `(key, value)` is finite and > 0.
+fn positive<'a>(
+    values: impl IntoIterator<Item = (&'a str, f64)>,
+    expected: &str,
+) -> Result<(), VehicleError> {
+    let checks = values
+        .into_iter()
+        .map(|(k, v)| (k, v, v.is_finite() && v > 0.0));
+    require(checks, expected)
+}
+
+/// [`require`] that each `(key, value)` is finite.
+fn finite<'a>(values: impl IntoIterator<Item = (&'a str, f64)>) -> Result<(), VehicleError> {
+    let checks = values.into_iter().map(|(k, v)| (k, v, v.is_finite()));
+    require(checks, "a finite value")
 }
 
 /// Value of a schedule at `t`.
@@ -234,25 +259,26 @@ impl Maneuver {
         initial: &Measurements,
     ) -> Result<Self, VehicleError> {
         let period = config.controller_period_s;
-        if !(period.is_finite() && period > 0.0) {
-            return Err(VehicleError::BadParameter {
-                key: "maneuver.controller_period_s".into(),
-                value: period,
-                expected: "a period > 0".into(),
-            });
-        }
+        positive([("maneuver.controller_period_s", period)], "a period > 0")?;
         let steering = match &config.steering {
             SteeringInput::None => Steering::Open(step_table("maneuver.steering", 0.0, 1.0, 0.0)?),
             SteeringInput::Step {
                 start_s,
                 ramp_s,
                 angle_deg,
-            } => Steering::Open(step_table(
-                "maneuver.steering.angle_deg",
-                *start_s,
-                *ramp_s,
-                angle_deg * DEG,
-            )?),
+            } => {
+                finite([
+                    ("maneuver.steering.start_s", *start_s),
+                    ("maneuver.steering.angle_deg", *angle_deg),
+                ])?;
+                non_negative([("maneuver.steering.ramp_s", *ramp_s)], "a ramp time >= 0")?;
+                Steering::Open(step_table(
+                    "maneuver.steering.angle_deg",
+                    *start_s,
+                    *ramp_s,
+                    angle_deg * DEG,
+                )?)
+            }
             SteeringInput::Table { time_s, angle_deg } => Steering::Open(linear_table(
                 "maneuver.steering.angle_deg",
                 time_s,
@@ -264,23 +290,39 @@ impl Maneuver {
                 amplitude_deg,
                 frequency_hz,
                 cycles,
-            } => Steering::Sine {
-                start: *start_s,
-                amplitude: amplitude_deg * DEG,
-                frequency: *frequency_hz,
-                cycles: *cycles,
-            },
+            } => {
+                finite([
+                    ("maneuver.steering.start_s", *start_s),
+                    ("maneuver.steering.amplitude_deg", *amplitude_deg),
+                ])?;
+                positive(
+                    [
+                        ("maneuver.steering.frequency_hz", *frequency_hz),
+                        ("maneuver.steering.cycles", *cycles),
+                    ],
+                    "a frequency and a number of periods > 0",
+                )?;
+                Steering::Sine {
+                    start: *start_s,
+                    amplitude: amplitude_deg * DEG,
+                    frequency: *frequency_hz,
+                    cycles: *cycles,
+                }
+            }
             SteeringInput::Circle {
                 radius_m,
                 preview_s,
             } => {
-                if !(radius_m.is_finite() && radius_m.abs() > 1.0) {
-                    return Err(VehicleError::BadParameter {
-                        key: "maneuver.steering.radius_m".into(),
-                        value: *radius_m,
-                        expected: "|radius| > 1 m".into(),
-                    });
-                }
+                let radius = (
+                    "maneuver.steering.radius_m",
+                    *radius_m,
+                    radius_m.is_finite() && radius_m.abs() > 1.0,
+                );
+                require([radius], "|radius| > 1 m")?;
+                non_negative(
+                    [("maneuver.steering.preview_s", *preview_s)],
+                    "a preview time >= 0",
+                )?;
                 let mut f = CircleFollower::through(
                     initial.position,
                     initial.yaw,
@@ -298,20 +340,17 @@ impl Maneuver {
                 offset_m,
                 preview_s,
             } => {
-                let finite = [start_m, length_m, offset_m, preview_s]
-                    .iter()
-                    .all(|v| v.is_finite());
-                if !(finite && *length_m > 0.0 && *preview_s > 0.0) {
-                    return Err(VehicleError::BadParameter {
-                        key: "maneuver.steering".into(),
-                        value: if *length_m > 0.0 {
-                            *preview_s
-                        } else {
-                            *length_m
-                        },
-                        expected: "finite values, length_m > 0 and preview_s > 0".into(),
-                    });
-                }
+                finite([
+                    ("maneuver.steering.start_m", *start_m),
+                    ("maneuver.steering.offset_m", *offset_m),
+                ])?;
+                positive(
+                    [
+                        ("maneuver.steering.length_m", *length_m),
+                        ("maneuver.steering.preview_s", *preview_s),
+                    ],
+                    "a length and a preview time > 0",
+                )?;
                 if !model.is_physical() {
                     return Err(VehicleError::BadParameter {
                         key: "maneuver.steering".into(),
@@ -344,12 +383,16 @@ impl Maneuver {
                 start_s,
                 ramp_s,
                 pressure_bar,
-            } => step_table(
-                "maneuver.brake.pressure_bar",
-                *start_s,
-                *ramp_s,
-                pressure_bar * BAR,
-            )?,
+            } => {
+                finite([("maneuver.brake.start_s", *start_s)])?;
+                non_negative([("maneuver.brake.ramp_s", *ramp_s)], "a ramp time >= 0")?;
+                step_table(
+                    "maneuver.brake.pressure_bar",
+                    *start_s,
+                    *ramp_s,
+                    pressure_bar * BAR,
+                )?
+            }
             BrakeInput::Table {
                 time_s,
                 pressure_bar,
