@@ -28,22 +28,29 @@ fn temporary_sibling(path: &Path) -> PathBuf {
 mod tests {
     use super::*;
 
+    /// A fresh, empty folder under the system's temporary folder, removed with everything
+    /// in it when the returned guard is dropped (also when the test panics).
+    fn scratch() -> tempfile::TempDir {
+        tempfile::Builder::new()
+            .prefix("ringtire-atomic-")
+            .tempdir()
+            .unwrap()
+    }
+
     #[test]
     fn writes_the_whole_file_and_leaves_no_temporary_behind() {
-        let dir = std::env::temp_dir().join(format!("ringtire-atomic-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("out.csv");
+        let dir = scratch();
+        let path = dir.path().join("out.csv");
         write_atomically(&path, b"a,b\n1,2\n").unwrap();
         assert_eq!(std::fs::read(&path).unwrap(), b"a,b\n1,2\n");
         assert!(!temporary_sibling(&path).exists());
-        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
     fn a_failed_write_leaves_nothing() {
-        let path = std::env::temp_dir()
-            .join(format!("ringtire-atomic-missing-{}", std::process::id()))
-            .join("out.csv");
+        // `missing` is never created, so the write into it fails.
+        let dir = scratch();
+        let path = dir.path().join("missing").join("out.csv");
         assert!(write_atomically(&path, b"x").is_err());
         assert!(!path.exists() && !temporary_sibling(&path).exists());
     }
