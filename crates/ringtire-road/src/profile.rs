@@ -187,18 +187,27 @@ impl Road for TrackProfile {
 mod tests {
     use super::*;
 
-    fn write(name: &str, text: &str) -> std::path::PathBuf {
-        let dir =
-            std::env::temp_dir().join(format!("ringtire-road-profile-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let p = dir.join(name);
+    /// A fresh, empty folder under the system's temporary folder, removed with everything
+    /// in it when the returned guard is dropped (also when the test panics).
+    fn scratch() -> tempfile::TempDir {
+        tempfile::Builder::new()
+            .prefix("ringtire-road-profile-")
+            .tempdir()
+            .unwrap()
+    }
+
+    /// Write `text` to `<dir>/<name>` and return that path.
+    fn write(dir: &tempfile::TempDir, name: &str, text: &str) -> std::path::PathBuf {
+        let p = dir.path().join(name);
         std::fs::write(&p, text).unwrap();
         p
     }
 
     #[test]
     fn interpolates_along_and_across() {
+        let dir = scratch();
         let p = write(
+            &dir,
             "a.csv",
             "x_m,z_left_m,z_right_m\n0,0,0\n1,0.02,0.01\n3,0.02,0.03\n",
         );
@@ -247,31 +256,32 @@ mod tests {
 
     #[test]
     fn malformed_csv_is_an_error_with_line() {
-        let p = write("b.csv", "x_m,z_left_m,z_right_m\n0,0,0\n1,abc,0\n");
+        let dir = scratch();
+        let p = write(&dir, "b.csv", "x_m,z_left_m,z_right_m\n0,0,0\n1,abc,0\n");
         let e = TrackProfile::from_csv(&p, 0.0, 1.5)
             .unwrap_err()
             .to_string();
         assert!(e.contains("line 3") && e.contains("z_left_m"), "{e}");
-        let p = write("c.csv", "x_m,z_left_m,z_right_m\n0,0,0\n0,1,0\n");
+        let p = write(&dir, "c.csv", "x_m,z_left_m,z_right_m\n0,0,0\n0,1,0\n");
         let e = TrackProfile::from_csv(&p, 0.0, 1.5)
             .unwrap_err()
             .to_string();
         assert!(e.contains("line 3") && e.contains("increase"), "{e}");
-        let p = write("d.csv", "x,zl,zr\n0,0,0\n1,1,0\n");
+        let p = write(&dir, "d.csv", "x,zl,zr\n0,0,0\n1,1,0\n");
         assert!(
             TrackProfile::from_csv(&p, 0.0, 1.5)
                 .unwrap_err()
                 .to_string()
                 .contains("header")
         );
-        let p = write("e.csv", "x_m,z_left_m,z_right_m\n0,0,0\n1,1\n");
+        let p = write(&dir, "e.csv", "x_m,z_left_m,z_right_m\n0,0,0\n1,1\n");
         assert!(
             TrackProfile::from_csv(&p, 0.0, 1.5)
                 .unwrap_err()
                 .to_string()
                 .contains("line 3")
         );
-        let p = write("f.csv", "x_m,z_left_m,z_right_m\n0,0,NaN\n1,1,0\n");
+        let p = write(&dir, "f.csv", "x_m,z_left_m,z_right_m\n0,0,NaN\n1,1,0\n");
         assert!(TrackProfile::from_csv(&p, 0.0, 1.5).is_err());
     }
 }

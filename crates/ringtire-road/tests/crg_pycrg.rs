@@ -224,15 +224,20 @@ fn report(mut failures: Vec<String>) {
     );
 }
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("ringtire-crg-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh, empty folder `ringtire-crg-<tag>-<random>` under the system's temporary folder,
+/// removed with everything in it when the returned guard is dropped (also when the test
+/// panics). A test holds it for its whole body: pycrg reads and writes files in it.
+fn temp_dir(tag: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("ringtire-crg-{tag}-"))
+        .tempdir()
+        .unwrap()
 }
 
 #[test]
 fn heights_match_pycrg_on_every_file() {
-    let dir = temp_dir("files");
+    let tmp = temp_dir("files");
+    let dir = tmp.path();
     let mut files: Vec<PathBuf> = std::fs::read_dir(data_dir())
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -241,7 +246,7 @@ fn heights_match_pycrg_on_every_file() {
     files.sort();
     assert!(files.len() >= 9, "expected the OpenCRG samples in data/crg");
     let jobs: Vec<(PathBuf, u64)> = files.into_iter().zip(0..).collect();
-    report(compare_all(&jobs, 1, &dir));
+    report(compare_all(&jobs, 1, dir));
 }
 
 /// Option and modifier blocks inserted into copies of the samples: every border mode,
@@ -283,7 +288,8 @@ fn variant(file: &Path, block: &str, out: &Path) {
 
 #[test]
 fn options_and_modifiers_match_pycrg() {
-    let dir = temp_dir("variants");
+    let tmp = temp_dir("variants");
+    let dir = tmp.path();
     let mut jobs = Vec::new();
     let files = [
         "handmade_straight.crg",
@@ -299,13 +305,14 @@ fn options_and_modifiers_match_pycrg() {
             jobs.push((out, (100 * i + j) as u64));
         }
     }
-    report(compare_all(&jobs, 4, &dir));
+    report(compare_all(&jobs, 4, dir));
 }
 
 #[test]
 fn all_four_formats_match_pycrg() {
-    let dir = temp_dir("formats");
-    write_synthetic(&dir);
+    let tmp = temp_dir("formats");
+    let dir = tmp.path();
+    write_synthetic(dir);
     let mut jobs = Vec::new();
     for (k, stem) in ["synthetic", "explicit_v"].iter().enumerate() {
         for (j, fmt) in ["KRBI", "KDBI", "LRFI", "LDFI"].iter().enumerate() {
@@ -315,7 +322,7 @@ fn all_four_formats_match_pycrg() {
             ));
         }
     }
-    report(compare_all(&jobs, 2, &dir));
+    report(compare_all(&jobs, 2, dir));
 }
 
 /// A copy of the sample `name` with each `(from, to)` text replaced (once each).
@@ -337,7 +344,8 @@ fn edited(name: &str, edits: &[(&str, &str)], out: &Path) -> PathBuf {
 /// definitions with a wrong unit (skipped: the columns after them shift).
 #[test]
 fn header_edge_cases_match_pycrg() {
-    let dir = temp_dir("edges");
+    let tmp = temp_dir("edges");
+    let dir = tmp.path();
     let straight = "handmade_straight.crg";
     let banked = "handmade_curved_banked_sloped.crg";
     let smooth =
@@ -401,13 +409,14 @@ fn header_edge_cases_match_pycrg() {
             (edited(name, edits, &out), 2000 + k as u64)
         })
         .collect();
-    report(compare_all(&jobs, 2, &dir));
+    report(compare_all(&jobs, 2, dir));
 }
 
 /// Files pycrg refuses are errors here too, each naming what is wrong.
 #[test]
 fn malformed_files_are_refused_like_pycrg() {
-    let dir = temp_dir("refused");
+    let tmp = temp_dir("refused");
+    let dir = tmp.path();
     let mods = |m: &str| format!("$ROAD_CRG_MODS\n{m}\n$\n$KD_Definition");
     let cases = [
         (mods("SCALE_LENGTH = 0.0"), "SCALE_LENGTH"),
@@ -438,7 +447,7 @@ fn malformed_files_are_refused_like_pycrg() {
         ));
     }
     let jobs: Vec<Job> = files.iter().map(|f| (f.clone(), Vec::new())).collect();
-    let references = run_oracle(&jobs, &dir);
+    let references = run_oracle(&jobs, dir);
     for ((file, (_, expected)), reference) in files.iter().zip(&cases).zip(&references) {
         assert!(reference.is_none(), "pycrg reads {}", file.display());
         let err = CrgRoad::from_file(file)
@@ -480,8 +489,9 @@ fn split_data(bytes: &[u8]) -> (Vec<u8>, Vec<u8>) {
 /// a `#:` format line, and text with mixed LF and CRLF line ends.
 #[test]
 fn data_layouts_match_pycrg() {
-    let dir = temp_dir("layouts");
-    write_synthetic(&dir);
+    let tmp = temp_dir("layouts");
+    let dir = tmp.path();
+    write_synthetic(dir);
     let mut files = vec![edited(
         "handmade_straight.crg",
         &[("#:LRFI", "#:KRFI")],
@@ -530,5 +540,5 @@ fn data_layouts_match_pycrg() {
     std::fs::write(dir.join("mixed_line_ends.crg"), format!("{head}{mixed}")).unwrap();
     files.push(dir.join("mixed_line_ends.crg"));
     let jobs: Vec<(PathBuf, u64)> = files.into_iter().zip(3000..).collect();
-    report(compare_all(&jobs, 2, &dir));
+    report(compare_all(&jobs, 2, dir));
 }
