@@ -89,7 +89,8 @@ fn error_of(dir: &Path, file: &str, text: &str) -> String {
 
 #[test]
 fn the_rig_rolls_over_an_enveloped_cleat() {
-    let dir = scratch("rig");
+    let tmp = scratch("rig");
+    let dir = tmp.path();
     let file = dir.join("rig.toml");
     std::fs::write(&file, rig_scenario("")).unwrap();
     let summary = run_scenario(&file, &dir.join("out")).unwrap();
@@ -137,7 +138,8 @@ fn the_rig_rolls_over_an_enveloped_cleat() {
 /// ("the former is four times higher": 3.5–4.5 accepted).
 #[test]
 fn the_oblique_cleat_scenario_shows_the_seeds_modes_as_psd_peaks() {
-    let dir = scratch("oblique");
+    let tmp = scratch("oblique");
+    let dir = tmp.path();
     let summary = run_scenario(
         &root().join("scenarios/oblique_cleat_39kph.toml"),
         &dir.join("out"),
@@ -178,17 +180,15 @@ fn modal_coordinates_need_the_rigid_ring() {
         "model = \"rigid_ring\"",
         "model = \"mf_relaxed\"\nmodal_coordinates = true",
     );
-    let msg = error_of(&scratch("modalkey"), "rig.toml", &text);
+    let tmp = scratch("modalkey");
+    let msg = error_of(tmp.path(), "rig.toml", &text);
     assert!(msg.contains("tire.modal_coordinates"), "{msg}");
 }
 
 #[test]
 fn an_unknown_rig_key_names_the_file_line_and_key() {
-    let msg = error_of(
-        &scratch("rigkey"),
-        "rig.toml",
-        &rig_scenario("speed_kph = 3.0"),
-    );
+    let tmp = scratch("rigkey");
+    let msg = error_of(tmp.path(), "rig.toml", &rig_scenario("speed_kph = 3.0"));
     assert!(
         msg.contains("rig.toml:24:1: in [rig]: unknown field `speed_kph`"),
         "{msg}"
@@ -197,7 +197,8 @@ fn an_unknown_rig_key_names_the_file_line_and_key() {
 
 #[test]
 fn the_straight_brake_scenario_stops_and_reports_its_distance() {
-    let dir = scratch("brake");
+    let tmp = scratch("brake");
+    let dir = tmp.path();
     let summary = run_scenario(
         &root().join("scenarios/straight_brake.toml"),
         &dir.join("out"),
@@ -227,7 +228,8 @@ fn the_straight_brake_scenario_stops_and_reports_its_distance() {
 /// is 1.4 times its sliding friction), and a bad ABS value is an error naming its key.
 #[test]
 fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
-    let dir = scratch("abs");
+    let tmp = scratch("abs");
+    let dir = tmp.path();
     let distance = |name: &str| {
         let s = run_scenario(
             &root().join(format!("scenarios/{name}.toml")),
@@ -244,7 +246,7 @@ fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
         .unwrap()
         .replace("abs = {}", "abs = { dump_slip = 1.5 }")
         .replace("../data/", &format!("{}/data/", root().display()));
-    let msg = error_of(&dir, "bad_abs.toml", &text);
+    let msg = error_of(dir, "bad_abs.toml", &text);
     assert!(msg.contains("maneuver.abs.dump_slip"), "{msg}");
 }
 
@@ -253,14 +255,15 @@ fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
 /// controller would stop the car and hold it).
 #[test]
 fn a_negative_brake_pressure_is_an_error() {
-    let dir = scratch("negbrake");
+    let tmp = scratch("negbrake");
+    let dir = tmp.path();
     let text = std::fs::read_to_string(root().join("scenarios/straight_brake.toml"))
         .unwrap()
         .replace("../data/", &format!("{}/data/", root().display()));
     assert!(text.contains("pressure_bar = 150.0"));
     for bad in ["-150.0", "nan"] {
         let msg = error_of(
-            &dir,
+            dir,
             "neg.toml",
             &text.replace("pressure_bar = 150.0", &format!("pressure_bar = {bad}")),
         );
@@ -268,7 +271,7 @@ fn a_negative_brake_pressure_is_an_error() {
     }
     // nor can the speed controller drive backwards: the gearbox has no reverse
     let msg = error_of(
-        &dir,
+        dir,
         "reverse.toml",
         &text.replace(
             "speed = { kind = \"hold\" }",
@@ -283,7 +286,8 @@ fn a_negative_brake_pressure_is_an_error() {
 #[test]
 fn an_unknown_road_key_names_the_road_table() {
     let text = rig_scenario("").replace("angle_deg = 43.5", "angle_deg = 43.5\nbogus = 1");
-    let msg = error_of(&scratch("roadkey"), "rig.toml", &text);
+    let tmp = scratch("roadkey");
+    let msg = error_of(tmp.path(), "rig.toml", &text);
     assert!(msg.contains("in [road]") && msg.contains("bogus"), "{msg}");
 }
 
@@ -291,7 +295,8 @@ fn an_unknown_road_key_names_the_road_table() {
 /// enveloping model is outside its range; the seed's 10 mm cleat gives none.
 #[test]
 fn a_cleat_above_the_cams_range_warns() {
-    let dir = scratch("highcleat");
+    let tmp = scratch("highcleat");
+    let dir = tmp.path();
     let warned = |height: &str| {
         let path = dir.join("rig.toml");
         let text = rig_scenario("").replace("height_m = 0.010", height);
@@ -315,7 +320,8 @@ fn a_recording_too_large_to_hold_is_an_error() {
         .unwrap()
         .replace("../data/", &format!("{}/data/", root().display()))
         .replace("duration_s = 8.0", "duration_s = 1e7");
-    let msg = error_of(&scratch("huge"), "huge.toml", &text);
+    let tmp = scratch("huge");
+    let msg = error_of(tmp.path(), "huge.toml", &text);
     assert!(
         msg.contains("cannot hold the recording") && msg.contains("duration_s"),
         "{msg}"
@@ -327,7 +333,8 @@ fn a_recording_too_large_to_hold_is_an_error() {
 /// the road: the lane change ends within 1 m of the new lane's centre.
 #[test]
 fn every_shipped_scenario_runs() {
-    let dir = scratch("shipped");
+    let tmp = scratch("shipped");
+    let dir = tmp.path();
     let mut names: Vec<_> = std::fs::read_dir(root().join("scenarios"))
         .unwrap()
         .map(|e| e.unwrap().path())

@@ -71,8 +71,9 @@ fn the_runner_records_the_closed_form_solution_at_the_output_rate() {
 
 #[test]
 fn a_nan_in_the_state_names_the_entry_and_time_and_writes_nothing() {
-    let dir = scratch("nan");
-    let s = scenario("", &dir);
+    let tmp = scratch("nan");
+    let dir = tmp.path();
+    let s = scenario("", dir);
     let out = dir.join("out");
     let mut build = move |road| {
         let mut setup = builder(MODES.to_vec(), V0)(road)?;
@@ -91,13 +92,14 @@ fn a_nan_in_the_state_names_the_entry_and_time_and_writes_nothing() {
     }
     assert_eq!(err.to_string(), "`mode1.x` is not finite at t = 0.500000 s");
     // Neither the result folder nor a staging folder is left behind.
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+    assert_eq!(std::fs::read_dir(dir).unwrap().count(), 0);
 }
 
 #[test]
 fn the_pipeline_writes_every_output_with_the_analytic_peaks() {
-    let dir = scratch("pipeline");
-    let s = scenario("[output]\nmat = true\n", &dir);
+    let tmp = scratch("pipeline");
+    let dir = tmp.path();
+    let s = scenario("[output]\nmat = true\n", dir);
     let out = dir.join("out");
     let summary = pipeline::execute(&s, &mut builder(MODES.to_vec(), V0), &out).unwrap();
 
@@ -204,16 +206,16 @@ fn the_pipeline_writes_every_output_with_the_analytic_peaks() {
     }
 
     // A second run replaces the first completely.
-    let s2 = scenario("[output]\nplots = false\n", &dir);
+    let s2 = scenario("[output]\nplots = false\n", dir);
     pipeline::execute(&s2, &mut builder(MODES.to_vec(), V0), &out).unwrap();
     assert!(!out.join("plots").exists() && !out.join("timeseries.mat").exists());
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
-    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(std::fs::read_dir(dir).unwrap().count(), 1);
 }
 
 #[test]
 fn an_unknown_psd_channel_is_a_clear_error() {
-    let dir = scratch("badchannel");
+    let tmp = scratch("badchannel");
+    let dir = tmp.path();
     let text = r#"
 [scenario]
 name = "o"
@@ -232,5 +234,5 @@ psd_channels = ["fz"]
             .contains("`fz` is not a recorded channel (recorded: x, v, x1, x2)"),
         "{err}"
     );
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 0);
+    assert_eq!(std::fs::read_dir(dir).unwrap().count(), 0);
 }

@@ -93,16 +93,20 @@ pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), SimError> {
 mod tests {
     use super::*;
 
-    fn scratch(name: &str) -> PathBuf {
-        let dir =
-            std::env::temp_dir().join(format!("ringtire-sim-atomic-{name}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        dir
+    /// A fresh, empty folder `ringtire-sim-atomic-<name>-<random>` under the system's
+    /// temporary folder, removed with everything in it when the returned guard is dropped
+    /// (also when the test panics).
+    fn scratch(name: &str) -> tempfile::TempDir {
+        tempfile::Builder::new()
+            .prefix(&format!("ringtire-sim-atomic-{name}-"))
+            .tempdir()
+            .unwrap()
     }
 
     #[test]
     fn a_dropped_staging_leaves_nothing_and_keeps_old_results() {
-        let root = scratch("drop");
+        let tmp = scratch("drop");
+        let root = tmp.path();
         let target = root.join("out");
         std::fs::create_dir_all(&target).unwrap();
         std::fs::write(target.join("old.txt"), "old").unwrap();
@@ -110,18 +114,18 @@ mod tests {
             let s = Staging::new(&target).unwrap();
             std::fs::write(s.path().join("new.txt"), "new").unwrap();
         }
-        let names: Vec<_> = std::fs::read_dir(&root)
+        let names: Vec<_> = std::fs::read_dir(root)
             .unwrap()
             .map(|e| e.unwrap().file_name())
             .collect();
         assert_eq!(names, vec![std::ffi::OsString::from("out")]);
         assert!(target.join("old.txt").exists() && !target.join("new.txt").exists());
-        std::fs::remove_dir_all(&root).unwrap();
     }
 
     #[test]
     fn a_committed_staging_replaces_the_target() {
-        let root = scratch("commit");
+        let tmp = scratch("commit");
+        let root = tmp.path();
         let target = root.join("out");
         std::fs::create_dir_all(&target).unwrap();
         std::fs::write(target.join("old.txt"), "old").unwrap();
@@ -129,20 +133,18 @@ mod tests {
         std::fs::write(s.path().join("new.txt"), "new").unwrap();
         s.commit().unwrap();
         assert!(target.join("new.txt").exists() && !target.join("old.txt").exists());
-        assert_eq!(std::fs::read_dir(&root).unwrap().count(), 1);
-        std::fs::remove_dir_all(&root).unwrap();
+        assert_eq!(std::fs::read_dir(root).unwrap().count(), 1);
     }
 
     #[test]
     fn a_file_in_the_way_is_an_error_and_stays_as_it_was() {
-        let root = scratch("file");
-        std::fs::create_dir_all(&root).unwrap();
+        let tmp = scratch("file");
+        let root = tmp.path();
         let target = root.join("out");
         std::fs::write(&target, "a file").unwrap();
         let msg = Staging::new(&target).unwrap_err().to_string();
         assert!(msg.contains("is not a folder"), "{msg}");
         assert_eq!(std::fs::read_to_string(&target).unwrap(), "a file");
-        assert_eq!(std::fs::read_dir(&root).unwrap().count(), 1);
-        std::fs::remove_dir_all(&root).unwrap();
+        assert_eq!(std::fs::read_dir(root).unwrap().count(), 1);
     }
 }

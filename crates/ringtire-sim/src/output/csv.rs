@@ -60,11 +60,14 @@ mod tests {
         )
         .unwrap();
         r.push(0.0, &[1.0, 2.0]);
-        let path =
-            std::env::temp_dir().join(format!("ringtire-sim-csv-{}.csv", std::process::id()));
+        // Removed with its content when `dir` is dropped, also when the test panics.
+        let dir = tempfile::Builder::new()
+            .prefix("ringtire-sim-csv-")
+            .tempdir()
+            .unwrap();
+        let path = dir.path().join("timeseries.csv");
         write_csv(&r, &path).unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         assert_eq!(text, "time[s],fx[N],omega[rad/s]\n0,1,2\n");
-        std::fs::remove_file(&path).unwrap();
     }
 }

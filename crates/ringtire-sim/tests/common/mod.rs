@@ -4,15 +4,17 @@
 pub mod oscillator;
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 
-/// A fresh, empty scratch folder for one test.
-pub fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("ringtire-sim-test-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+/// A fresh, empty scratch folder `ringtire-sim-test-<name>-<random>` for one test, under the
+/// system's temporary folder; it is removed with everything in it when the returned guard is
+/// dropped (also when the test panics), so a test holds it for its whole body.
+pub fn scratch(name: &str) -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("ringtire-sim-test-{name}-"))
+        .tempdir()
+        .unwrap()
 }
 
 /// Run the Python `script` (a file next to this one, in `tests/`) with `args`, feeding
