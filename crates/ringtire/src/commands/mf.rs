@@ -255,8 +255,12 @@ mod tests {
 
     #[test]
     fn failed_run_leaves_no_output_file() {
-        let dir = std::env::temp_dir().join(format!("ringtire-mf-cli-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        // Removed with its content when `tmp` is dropped, also when the test panics.
+        let tmp = tempfile::Builder::new()
+            .prefix("ringtire-mf-cli-")
+            .tempdir()
+            .unwrap();
+        let dir = tmp.path();
         let input = dir.join("in.csv");
         let output = dir.join("out.csv");
         std::fs::write(
@@ -271,10 +275,9 @@ mod tests {
         assert!(run(tir, &input, &output).is_err());
         assert!(!output.exists());
         assert_eq!(
-            std::fs::read_dir(&dir).unwrap().count(),
+            std::fs::read_dir(dir).unwrap().count(),
             1,
             "no temporary file left"
         );
-        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
