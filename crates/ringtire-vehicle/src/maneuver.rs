@@ -191,48 +191,31 @@ fn step_table(key: &str, start: f64, ramp: f64, value: f64) -> Result<Table, Veh
     )
 }
 
-/// The first of the `(key, value, valid)` checks that fails, as an error that expects
+/// Finite and ≥ 0.
+fn non_negative(v: f64) -> bool {
+    v.is_finite() && v >= 0.0
+}
+
+/// Finite and > 0.
+fn positive(v: f64) -> bool {
+    v.is_finite() && v > 0.0
+}
+
+/// The first `(key, value)` of `values` that is not `valid`, as an error that expects
 /// `expected`.
-fn require<'a>(
-    checks: impl IntoIterator<Item = (&'a str, f64, bool)>,
+fn check<'a>(
+    values: impl IntoIterator<Item = (&'a str, f64)>,
+    valid: fn(f64) -> bool,
     expected: &str,
 ) -> Result<(), VehicleError> {
-    match checks.into_iter().find(|(_, _, valid)| !valid) {
-        Some((key, value, _)) => Err(VehicleError::BadParameter {
+    match values.into_iter().find(|&(_, v)| !valid(v)) {
+        Some((key, value)) => Err(VehicleError::BadParameter {
             key: key.into(),
             value,
             expected: expected.into(),
         }),
         None => Ok(()),
     }
-}
-
-/// [`require`] that each `(key, value)` is finite and ≥ 0.
-fn non_negative<'a>(
-    values: impl IntoIterator<Item = (&'a str, f64)>,
-    expected: &str,
-) -> Result<(), VehicleError> {
-    let checks = values
-        .into_iter()
-        .map(|(k, v)| (k, v, v.is_finite() && v >= 0.0));
-    require(checks, expected)
-}
-
-/// [`require`] that each `(key, value)` is finite and > 0.
-fn positive<'a>(
-    values: impl IntoIterator<Item = (&'a str, f64)>,
-    expected: &str,
-) -> Result<(), VehicleError> {
-    let checks = values
-        .into_iter()
-        .map(|(k, v)| (k, v, v.is_finite() && v > 0.0));
-    require(checks, expected)
-}
-
-/// [`require`] that each `(key, value)` is finite.
-fn finite<'a>(values: impl IntoIterator<Item = (&'a str, f64)>) -> Result<(), VehicleError> {
-    let checks = values.into_iter().map(|(k, v)| (k, v, v.is_finite()));
-    require(checks, "a finite value")
 }
 
 /// Value of a schedule at `t`.
@@ -259,7 +242,11 @@ impl Maneuver {
         initial: &Measurements,
     ) -> Result<Self, VehicleError> {
         let period = config.controller_period_s;
-        positive([("maneuver.controller_period_s", period)], "a period > 0")?;
+        check(
+            [("maneuver.controller_period_s", period)],
+            positive,
+            "a period > 0",
+        )?;
         let steering = match &config.steering {
             SteeringInput::None => Steering::Open(step_table("maneuver.steering", 0.0, 1.0, 0.0)?),
             SteeringInput::Step {
@@ -267,11 +254,19 @@ impl Maneuver {
                 ramp_s,
                 angle_deg,
             } => {
-                finite([
-                    ("maneuver.steering.start_s", *start_s),
-                    ("maneuver.steering.angle_deg", *angle_deg),
-                ])?;
-                non_negative([("maneuver.steering.ramp_s", *ramp_s)], "a ramp time >= 0")?;
+                check(
+                    [
+                        ("maneuver.steering.start_s", *start_s),
+                        ("maneuver.steering.angle_deg", *angle_deg),
+                    ],
+                    f64::is_finite,
+                    "a finite value",
+                )?;
+                check(
+                    [("maneuver.steering.ramp_s", *ramp_s)],
+                    non_negative,
+                    "a ramp time >= 0",
+                )?;
                 Steering::Open(step_table(
                     "maneuver.steering.angle_deg",
                     *start_s,
@@ -291,15 +286,20 @@ impl Maneuver {
                 frequency_hz,
                 cycles,
             } => {
-                finite([
-                    ("maneuver.steering.start_s", *start_s),
-                    ("maneuver.steering.amplitude_deg", *amplitude_deg),
-                ])?;
-                positive(
+                check(
+                    [
+                        ("maneuver.steering.start_s", *start_s),
+                        ("maneuver.steering.amplitude_deg", *amplitude_deg),
+                    ],
+                    f64::is_finite,
+                    "a finite value",
+                )?;
+                check(
                     [
                         ("maneuver.steering.frequency_hz", *frequency_hz),
                         ("maneuver.steering.cycles", *cycles),
                     ],
+                    positive,
                     "a frequency and a number of periods > 0",
                 )?;
                 Steering::Sine {
@@ -313,14 +313,14 @@ impl Maneuver {
                 radius_m,
                 preview_s,
             } => {
-                let radius = (
-                    "maneuver.steering.radius_m",
-                    *radius_m,
-                    radius_m.is_finite() && radius_m.abs() > 1.0,
-                );
-                require([radius], "|radius| > 1 m")?;
-                non_negative(
+                check(
+                    [("maneuver.steering.radius_m", *radius_m)],
+                    |r| r.is_finite() && r.abs() > 1.0,
+                    "|radius| > 1 m",
+                )?;
+                check(
                     [("maneuver.steering.preview_s", *preview_s)],
+                    non_negative,
                     "a preview time >= 0",
                 )?;
                 let mut f = CircleFollower::through(
@@ -340,15 +340,20 @@ impl Maneuver {
                 offset_m,
                 preview_s,
             } => {
-                finite([
-                    ("maneuver.steering.start_m", *start_m),
-                    ("maneuver.steering.offset_m", *offset_m),
-                ])?;
-                positive(
+                check(
+                    [
+                        ("maneuver.steering.start_m", *start_m),
+                        ("maneuver.steering.offset_m", *offset_m),
+                    ],
+                    f64::is_finite,
+                    "a finite value",
+                )?;
+                check(
                     [
                         ("maneuver.steering.length_m", *length_m),
                         ("maneuver.steering.preview_s", *preview_s),
                     ],
+                    positive,
                     "a length and a preview time > 0",
                 )?;
                 if !model.is_physical() {
@@ -371,10 +376,11 @@ impl Maneuver {
             BrakeInput::Step { pressure_bar, .. } => std::slice::from_ref(pressure_bar),
             BrakeInput::Table { pressure_bar, .. } => pressure_bar,
         };
-        non_negative(
+        check(
             pressures
                 .iter()
                 .map(|&p| ("maneuver.brake.pressure_bar", p)),
+            non_negative,
             "finite pressures >= 0 (the line pressure of the master cylinder)",
         )?;
         let brake = match &config.brake {
@@ -384,8 +390,16 @@ impl Maneuver {
                 ramp_s,
                 pressure_bar,
             } => {
-                finite([("maneuver.brake.start_s", *start_s)])?;
-                non_negative([("maneuver.brake.ramp_s", *ramp_s)], "a ramp time >= 0")?;
+                check(
+                    [("maneuver.brake.start_s", *start_s)],
+                    f64::is_finite,
+                    "a finite value",
+                )?;
+                check(
+                    [("maneuver.brake.ramp_s", *ramp_s)],
+                    non_negative,
+                    "a ramp time >= 0",
+                )?;
                 step_table(
                     "maneuver.brake.pressure_bar",
                     *start_s,
@@ -417,8 +431,9 @@ impl Maneuver {
                 ("maneuver.speed.max_speed_kmh", *max_speed_kmh),
             ],
         };
-        non_negative(
+        check(
             speeds.iter().copied(),
+            non_negative,
             "finite, and a speed >= 0 (the six-speed automatic has no reverse)",
         )?;
         Ok(Self {

@@ -123,7 +123,7 @@ impl Table {
     pub fn eval(&self, x: f64) -> (f64, f64) {
         let [lo, hi] = self.ends;
         // below the data, or NaN (which stays NaN in the value)
-        if !(x > lo[0]) {
+        if x <= lo[0] || x.is_nan() {
             return (lo[1] + lo[2] * (x - lo[0]), lo[2]);
         }
         if x >= hi[0] {
