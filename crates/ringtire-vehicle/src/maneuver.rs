@@ -191,6 +191,17 @@ fn step_table(key: &str, start: f64, ramp: f64, value: f64) -> Result<Table, Veh
     )
 }
 
+/// A condition on a value of the maneuver input: the test it must pass, and what the
+/// test asks for (the error's words).
+type Condition = (fn(f64) -> bool, &'static str);
+
+/// One value of the maneuver input under its key, and its condition.
+type Check = (&'static str, f64, Condition);
+
+const FINITE: Condition = (f64::is_finite, "a finite value");
+const POSITIVE: Condition = (positive, "a value > 0");
+const RAMP: Condition = (non_negative, "a ramp time >= 0");
+
 /// Finite and ≥ 0.
 fn non_negative(v: f64) -> bool {
     v.is_finite() && v >= 0.0
@@ -201,20 +212,108 @@ fn positive(v: f64) -> bool {
     v.is_finite() && v > 0.0
 }
 
-/// The first `(key, value)` of `values` that is not `valid`, as an error that expects
-/// `expected`.
-fn check<'a>(
-    values: impl IntoIterator<Item = (&'a str, f64)>,
-    valid: fn(f64) -> bool,
-    expected: &str,
-) -> Result<(), VehicleError> {
-    match values.into_iter().find(|&(_, v)| !valid(v)) {
-        Some((key, value)) => Err(VehicleError::BadParameter {
-            key: key.into(),
-            value,
-            expected: expected.into(),
-        }),
-        None => Ok(()),
+impl SteeringInput {
+    /// Its values with their conditions.
+    fn checks(&self) -> Vec<Check> {
+        match self {
+            Self::None | Self::Table { .. } => vec![],
+            Self::Step {
+                start_s,
+                ramp_s,
+                angle_deg,
+            } => vec![
+                ("maneuver.steering.start_s", *start_s, FINITE),
+                ("maneuver.steering.ramp_s", *ramp_s, RAMP),
+                ("maneuver.steering.angle_deg", *angle_deg, FINITE),
+            ],
+            Self::Sine {
+                start_s,
+                amplitude_deg,
+                frequency_hz,
+                cycles,
+            } => vec![
+                ("maneuver.steering.start_s", *start_s, FINITE),
+                ("maneuver.steering.amplitude_deg", *amplitude_deg, FINITE),
+                ("maneuver.steering.frequency_hz", *frequency_hz, POSITIVE),
+                ("maneuver.steering.cycles", *cycles, POSITIVE),
+            ],
+            Self::Circle {
+                radius_m,
+                preview_s,
+            } => vec![
+                (
+                    "maneuver.steering.radius_m",
+                    *radius_m,
+                    (|r| r.is_finite() && r.abs() > 1.0, "|radius| > 1 m"),
+                ),
+                (
+                    "maneuver.steering.preview_s",
+                    *preview_s,
+                    (non_negative, "a preview time >= 0"),
+                ),
+            ],
+            Self::LaneChange {
+                start_m,
+                length_m,
+                offset_m,
+                preview_s,
+            } => vec![
+                ("maneuver.steering.start_m", *start_m, FINITE),
+                ("maneuver.steering.length_m", *length_m, POSITIVE),
+                ("maneuver.steering.offset_m", *offset_m, FINITE),
+                ("maneuver.steering.preview_s", *preview_s, POSITIVE),
+            ],
+        }
+    }
+}
+
+impl BrakeInput {
+    /// Its values with their conditions (a table's times are checked where it is built).
+    fn checks(&self) -> Vec<Check> {
+        let pressure: Condition = (
+            non_negative,
+            "finite pressures >= 0 (the line pressure of the master cylinder)",
+        );
+        match self {
+            Self::None => vec![],
+            Self::Step {
+                start_s,
+                ramp_s,
+                pressure_bar,
+            } => vec![
+                ("maneuver.brake.start_s", *start_s, FINITE),
+                ("maneuver.brake.ramp_s", *ramp_s, RAMP),
+                ("maneuver.brake.pressure_bar", *pressure_bar, pressure),
+            ],
+            Self::Table { pressure_bar, .. } => pressure_bar
+                .iter()
+                .map(|&p| ("maneuver.brake.pressure_bar", p, pressure))
+                .collect(),
+        }
+    }
+}
+
+impl SpeedInput {
+    /// Its values with their conditions.
+    fn checks(&self) -> Vec<Check> {
+        // The driveline has no reverse gear: the controller can only drive forwards.
+        let forward: Condition = (
+            non_negative,
+            "finite, and a speed >= 0 (the six-speed automatic has no reverse)",
+        );
+        match self {
+            Self::None | Self::Hold => vec![],
+            Self::Target { speed_kmh } => {
+                vec![("maneuver.speed.speed_kmh", *speed_kmh, forward)]
+            }
+            Self::Ramp {
+                accel_mps2,
+                max_speed_kmh,
+            } => vec![
+                ("maneuver.speed.accel_mps2", *accel_mps2, forward),
+                ("maneuver.speed.max_speed_kmh", *max_speed_kmh, forward),
+            ],
+        }
     }
 }
 
@@ -231,6 +330,37 @@ impl ManeuverConfig {
             message: e.to_string().trim().replace('\n', " "),
         })
     }
+
+    /// An error naming the first value out of its range (tables are checked where they
+    /// are built).
+    fn validate(&self) -> Result<(), VehicleError> {
+        let period: Check = (
+            "maneuver.controller_period_s",
+            self.controller_period_s,
+            (positive, "a period > 0"),
+        );
+        let checks = std::iter::once(period)
+            .chain(self.steering.checks())
+            .chain(self.brake.checks())
+            .chain(self.speed.checks());
+        for (key, value, (valid, expected)) in checks {
+            if !valid(value) {
+                return Err(VehicleError::BadParameter {
+                    key: key.into(),
+                    value,
+                    expected: expected.into(),
+                });
+            }
+        }
+        match self.abs.and_then(|a| a.invalid()) {
+            Some((key, value, expected)) => Err(VehicleError::BadParameter {
+                key: format!("maneuver.abs.{key}"),
+                value,
+                expected: expected.into(),
+            }),
+            None => Ok(()),
+        }
+    }
 }
 
 impl Maneuver {
@@ -241,39 +371,20 @@ impl Maneuver {
         model: &SingleTrack,
         initial: &Measurements,
     ) -> Result<Self, VehicleError> {
+        config.validate()?;
         let period = config.controller_period_s;
-        check(
-            [("maneuver.controller_period_s", period)],
-            positive,
-            "a period > 0",
-        )?;
         let steering = match &config.steering {
             SteeringInput::None => Steering::Open(step_table("maneuver.steering", 0.0, 1.0, 0.0)?),
             SteeringInput::Step {
                 start_s,
                 ramp_s,
                 angle_deg,
-            } => {
-                check(
-                    [
-                        ("maneuver.steering.start_s", *start_s),
-                        ("maneuver.steering.angle_deg", *angle_deg),
-                    ],
-                    f64::is_finite,
-                    "a finite value",
-                )?;
-                check(
-                    [("maneuver.steering.ramp_s", *ramp_s)],
-                    non_negative,
-                    "a ramp time >= 0",
-                )?;
-                Steering::Open(step_table(
-                    "maneuver.steering.angle_deg",
-                    *start_s,
-                    *ramp_s,
-                    angle_deg * DEG,
-                )?)
-            }
+            } => Steering::Open(step_table(
+                "maneuver.steering.angle_deg",
+                *start_s,
+                *ramp_s,
+                angle_deg * DEG,
+            )?),
             SteeringInput::Table { time_s, angle_deg } => Steering::Open(linear_table(
                 "maneuver.steering.angle_deg",
                 time_s,
@@ -285,44 +396,16 @@ impl Maneuver {
                 amplitude_deg,
                 frequency_hz,
                 cycles,
-            } => {
-                check(
-                    [
-                        ("maneuver.steering.start_s", *start_s),
-                        ("maneuver.steering.amplitude_deg", *amplitude_deg),
-                    ],
-                    f64::is_finite,
-                    "a finite value",
-                )?;
-                check(
-                    [
-                        ("maneuver.steering.frequency_hz", *frequency_hz),
-                        ("maneuver.steering.cycles", *cycles),
-                    ],
-                    positive,
-                    "a frequency and a number of periods > 0",
-                )?;
-                Steering::Sine {
-                    start: *start_s,
-                    amplitude: amplitude_deg * DEG,
-                    frequency: *frequency_hz,
-                    cycles: *cycles,
-                }
-            }
+            } => Steering::Sine {
+                start: *start_s,
+                amplitude: amplitude_deg * DEG,
+                frequency: *frequency_hz,
+                cycles: *cycles,
+            },
             SteeringInput::Circle {
                 radius_m,
                 preview_s,
             } => {
-                check(
-                    [("maneuver.steering.radius_m", *radius_m)],
-                    |r| r.is_finite() && r.abs() > 1.0,
-                    "|radius| > 1 m",
-                )?;
-                check(
-                    [("maneuver.steering.preview_s", *preview_s)],
-                    non_negative,
-                    "a preview time >= 0",
-                )?;
                 let mut f = CircleFollower::through(
                     initial.position,
                     initial.yaw,
@@ -340,22 +423,6 @@ impl Maneuver {
                 offset_m,
                 preview_s,
             } => {
-                check(
-                    [
-                        ("maneuver.steering.start_m", *start_m),
-                        ("maneuver.steering.offset_m", *offset_m),
-                    ],
-                    f64::is_finite,
-                    "a finite value",
-                )?;
-                check(
-                    [
-                        ("maneuver.steering.length_m", *length_m),
-                        ("maneuver.steering.preview_s", *preview_s),
-                    ],
-                    positive,
-                    "a length and a preview time > 0",
-                )?;
                 if !model.is_physical() {
                     return Err(VehicleError::BadParameter {
                         key: "maneuver.steering".into(),
@@ -371,71 +438,23 @@ impl Maneuver {
                 Steering::LaneChange(LaneChangeFollower::new(path, *preview_s, *model, period))
             }
         };
-        let pressures: &[f64] = match &config.brake {
-            BrakeInput::None => &[],
-            BrakeInput::Step { pressure_bar, .. } => std::slice::from_ref(pressure_bar),
-            BrakeInput::Table { pressure_bar, .. } => pressure_bar,
-        };
-        check(
-            pressures
-                .iter()
-                .map(|&p| ("maneuver.brake.pressure_bar", p)),
-            non_negative,
-            "finite pressures >= 0 (the line pressure of the master cylinder)",
-        )?;
         let brake = match &config.brake {
             BrakeInput::None => step_table("maneuver.brake", 0.0, 1.0, 0.0)?,
             BrakeInput::Step {
                 start_s,
                 ramp_s,
                 pressure_bar,
-            } => {
-                check(
-                    [("maneuver.brake.start_s", *start_s)],
-                    f64::is_finite,
-                    "a finite value",
-                )?;
-                check(
-                    [("maneuver.brake.ramp_s", *ramp_s)],
-                    non_negative,
-                    "a ramp time >= 0",
-                )?;
-                step_table(
-                    "maneuver.brake.pressure_bar",
-                    *start_s,
-                    *ramp_s,
-                    pressure_bar * BAR,
-                )?
-            }
+            } => step_table(
+                "maneuver.brake.pressure_bar",
+                *start_s,
+                *ramp_s,
+                pressure_bar * BAR,
+            )?,
             BrakeInput::Table {
                 time_s,
                 pressure_bar,
             } => linear_table("maneuver.brake.pressure_bar", time_s, pressure_bar, BAR)?,
         };
-        if let Some((key, value, expected)) = config.abs.and_then(|a| a.invalid()) {
-            return Err(VehicleError::BadParameter {
-                key: format!("maneuver.abs.{key}"),
-                value,
-                expected: expected.into(),
-            });
-        }
-        // The driveline has no reverse gear: the controller can only drive forwards.
-        let speeds: &[(&str, f64)] = match &config.speed {
-            SpeedInput::None | SpeedInput::Hold => &[],
-            SpeedInput::Target { speed_kmh } => &[("maneuver.speed.speed_kmh", *speed_kmh)],
-            SpeedInput::Ramp {
-                accel_mps2,
-                max_speed_kmh,
-            } => &[
-                ("maneuver.speed.accel_mps2", *accel_mps2),
-                ("maneuver.speed.max_speed_kmh", *max_speed_kmh),
-            ],
-        };
-        check(
-            speeds.iter().copied(),
-            non_negative,
-            "finite, and a speed >= 0 (the six-speed automatic has no reverse)",
-        )?;
         Ok(Self {
             steering,
             brake,
