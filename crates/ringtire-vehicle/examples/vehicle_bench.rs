@@ -1,7 +1,8 @@
 //! Print the vehicle speed figures (same functions as `ringtire bench`); an argument `mf` or
 //! `ring` runs only that figure (for profiling). `mf-count N` runs the `vehicle_mf_rtf`
 //! maneuver exactly N times without a clock (for instruction counts: the difference of two
-//! counts is the cost of the runs); `mf-trace` prints every recorded channel after every
+//! counts is the cost of the runs; valgrind needs a build with
+//! `RUSTFLAGS="-C target-cpu=x86-64"`); `mf-trace` prints every recorded channel after every
 //! step of one run (shortest round-trip decimals, to compare two builds bit for bit);
 //! `ring-count N` and `ring-trace` do the same for the `vehicle_ring_rtf` run.
 //! `mf-accuracy [ms …]` prints each channel's RMS error of `vehicle_mf_rtf` runs at those
