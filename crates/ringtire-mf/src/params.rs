@@ -422,6 +422,14 @@ pub struct Header {
     pub function_name: String,
 }
 
+impl Coefficients {
+    /// The loaded radius below which the bottoming spring carries load: RIM_RADIUS +
+    /// BOTTOM_OFFST [m].
+    pub fn bottom_radius(&self) -> f64 {
+        self.dimension.rim_radius + self.vertical.bottom_offst
+    }
+}
+
 /// A property file read into SI values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MfParams {

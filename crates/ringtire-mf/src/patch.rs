@@ -18,7 +18,7 @@ pub(crate) fn half_length_width(
     let (d, v, p) = (&c.dimension, &c.vertical, &c.contact_patch);
     let (R0, w, Fz0) = (d.unloaded_radius, d.width, v.fnomin);
     let ncz = cz_pressure(c, dpi);
-    let bottom = d.rim_radius + v.bottom_offst;
+    let bottom = c.bottom_radius();
     let fz = if R0 - fz / ncz < bottom {
         (R0 - bottom) * ncz
     } else {

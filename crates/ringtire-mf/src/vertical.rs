@@ -102,7 +102,7 @@ fn deflection61(c: &Coefficients, k: &Scaled, st: &VerticalState, dpi: f64, fz: 
 /// Bottoming spring force at loaded radius `rl` [N].
 #[inline]
 fn bottoming(c: &Coefficients, rl: f64) -> f64 {
-    let pen = c.dimension.rim_radius + c.vertical.bottom_offst - rl;
+    let pen = c.bottom_radius() - rl;
     if pen > 0.0 {
         c.vertical.bottom_stiff * pen
     } else {
@@ -175,11 +175,7 @@ pub(crate) fn loaded_radius(
                 x1 = x;
                 y1 = y;
             }
-            if !converged
-                || !x.is_finite()
-                || x <= 0.0
-                || x < c.dimension.rim_radius + c.vertical.bottom_offst
-            {
+            if !converged || !x.is_finite() || x <= 0.0 || x < c.bottom_radius() {
                 // DEVIATION: where MFeval's secant fails (it returns ±Inf, e.g. at loads far
                 // below FZMIN) or the tyre bottoms, bisect the physical law with bottoming.
                 let rl = bisect_load(c, k, version, st, dpi, fz, r_omega);
@@ -190,7 +186,7 @@ pub(crate) fn loaded_radius(
         _ => {
             let rho = deflection61(c, k, st, dpi, fz);
             let rl = (r_omega - rho).max(0.0);
-            if rl < c.dimension.rim_radius + c.vertical.bottom_offst {
+            if rl < c.bottom_radius() {
                 let rl = bisect_load(c, k, version, st, dpi, fz, r_omega);
                 return (rl, r_omega - rl);
             }

@@ -103,7 +103,6 @@ impl PointContact {
         alpha: f64,
     ) -> TireOutput {
         let g = &self.geo;
-        let c = &mf.params().c;
         let f = g.x_w * fx + g.y_w * fy + g.n * self.fz;
         let m = g.x_w * mx + g.y_w * my + g.n * mz + self.lever.cross(&f);
         let (a, b) = if self.fz > 0.0 {
@@ -130,7 +129,7 @@ impl PointContact {
                 re: self.re,
                 rl: if self.rl.is_finite() { self.rl } else { 0.0 },
                 // where `vertical_load_at_radius` adds the bottoming spring
-                bottomed: self.rl < c.dimension.rim_radius + c.vertical.bottom_offst,
+                bottomed: self.rl < mf.params().c.bottom_radius(),
             },
             belt_deflection: [0.0; 6],
             contact_deflection: [0.0; 3],

@@ -229,7 +229,7 @@ impl RigidRing {
             pfz1: c.vertical.pfz1,
             nompres: c.operating_conditions.nompres,
             c_bz: params.c_bz,
-            bottom_radius: c.dimension.rim_radius + c.vertical.bottom_offst,
+            bottom_radius: c.bottom_radius(),
             bottom_stiff: c.vertical.bottom_stiff,
         };
         let tangent = fz0 * vertical.q_fz1 / r0;
