@@ -92,14 +92,14 @@ pub struct RunOutput {
     pub warnings: Vec<String>,
 }
 
+/// Largest recording a run may hold [bytes] (the time and every channel, `f64` each).
+const MAX_RECORDING_BYTES: f64 = 64e9;
+
 /// Step `experiment` up to `steps` times by `step_s`, recording whenever its sample time
 /// lands on the output grid (every `decimation` steps), until it reports
 /// [`Experiment::finished`].
 ///
 /// After each step the state is checked for NaN/infinity (the error names the state entry
-/// Largest recording a run may hold [bytes] (the time and every channel, `f64` each).
-const MAX_RECORDING_BYTES: f64 = 64e9;
-
 /// and the time); each recorded sample is checked the same way. Model errors carry the time.
 pub fn run<E: Experiment + ?Sized>(
     experiment: &mut E,
