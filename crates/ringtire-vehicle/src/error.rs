@@ -44,15 +44,14 @@ pub enum VehicleError {
     NoEquilibrium(String),
     /// The state became non-finite during a run: the integration diverged.
     #[error(
-        "the {what} became non-finite at t = {time_s:.6} s: the integration diverged; a step \
-         shorter than {step_s} s helps where the tires' fast states outrun it (rigid-ring \
-         tires at high speed or light load: docs/vehicle.md, \"Why the step stays at 2 ms\")"
+        "the chassis state became non-finite at t = {time_s:.6} s: the integration \
+         diverged; a step shorter than {step_s} s helps where the tires' fast states outrun \
+         it (rigid-ring tires at high speed or light load: docs/vehicle.md, \"Why the step \
+         stays at 2 ms\")"
     )]
     NonFinite {
         /// Simulated time [s].
         time_s: f64,
-        /// Which quantity.
-        what: String,
         /// The step [s].
         step_s: f64,
     },

@@ -1395,7 +1395,6 @@ impl<T: Tire> Vehicle<T> {
         } else {
             Err(VehicleError::NonFinite {
                 time_s: self.time,
-                what: "chassis state".into(),
                 step_s: h,
             })
         }
