@@ -161,7 +161,8 @@ pub struct AeroFile {
     pub air_density_kg_per_m3: f64,
 }
 
-fn positive(key: &str, value: f64) -> Result<f64, VehicleError> {
+/// `value` if finite and > 0, else an error naming `key`.
+pub(crate) fn positive(key: &str, value: f64) -> Result<f64, VehicleError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
@@ -173,7 +174,8 @@ fn positive(key: &str, value: f64) -> Result<f64, VehicleError> {
     }
 }
 
-fn non_negative(key: &str, value: f64) -> Result<f64, VehicleError> {
+/// `value` if finite and ≥ 0, else an error naming `key`.
+pub(crate) fn non_negative(key: &str, value: f64) -> Result<f64, VehicleError> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
@@ -185,7 +187,8 @@ fn non_negative(key: &str, value: f64) -> Result<f64, VehicleError> {
     }
 }
 
-fn finite(key: &str, value: f64) -> Result<f64, VehicleError> {
+/// `value` if finite, else an error naming `key`.
+pub(crate) fn finite(key: &str, value: f64) -> Result<f64, VehicleError> {
     if value.is_finite() {
         Ok(value)
     } else {

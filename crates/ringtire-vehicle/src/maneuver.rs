@@ -9,6 +9,7 @@
 //! Controllers are sampled with their own period and hold their output in between
 //! (zero-order hold).
 
+use crate::config::{finite, non_negative, positive};
 use crate::error::VehicleError;
 use crate::table::Table;
 use crate::vehicle::Controls;
@@ -191,132 +192,6 @@ fn step_table(key: &str, start: f64, ramp: f64, value: f64) -> Result<Table, Veh
     )
 }
 
-/// A condition on a value of the maneuver input: the test it must pass, and what the
-/// test asks for (the error's words).
-type Condition = (fn(f64) -> bool, &'static str);
-
-/// One value of the maneuver input under its key, and its condition.
-type Check = (&'static str, f64, Condition);
-
-const FINITE: Condition = (f64::is_finite, "a finite value");
-const POSITIVE: Condition = (positive, "a value > 0");
-const RAMP: Condition = (non_negative, "a ramp time >= 0");
-
-/// Finite and ≥ 0.
-fn non_negative(v: f64) -> bool {
-    v.is_finite() && v >= 0.0
-}
-
-/// Finite and > 0.
-fn positive(v: f64) -> bool {
-    v.is_finite() && v > 0.0
-}
-
-impl SteeringInput {
-    /// Its values with their conditions.
-    fn checks(&self) -> Vec<Check> {
-        match self {
-            Self::None | Self::Table { .. } => vec![],
-            Self::Step {
-                start_s,
-                ramp_s,
-                angle_deg,
-            } => vec![
-                ("maneuver.steering.start_s", *start_s, FINITE),
-                ("maneuver.steering.ramp_s", *ramp_s, RAMP),
-                ("maneuver.steering.angle_deg", *angle_deg, FINITE),
-            ],
-            Self::Sine {
-                start_s,
-                amplitude_deg,
-                frequency_hz,
-                cycles,
-            } => vec![
-                ("maneuver.steering.start_s", *start_s, FINITE),
-                ("maneuver.steering.amplitude_deg", *amplitude_deg, FINITE),
-                ("maneuver.steering.frequency_hz", *frequency_hz, POSITIVE),
-                ("maneuver.steering.cycles", *cycles, POSITIVE),
-            ],
-            Self::Circle {
-                radius_m,
-                preview_s,
-            } => vec![
-                (
-                    "maneuver.steering.radius_m",
-                    *radius_m,
-                    (|r| r.is_finite() && r.abs() > 1.0, "|radius| > 1 m"),
-                ),
-                (
-                    "maneuver.steering.preview_s",
-                    *preview_s,
-                    (non_negative, "a preview time >= 0"),
-                ),
-            ],
-            Self::LaneChange {
-                start_m,
-                length_m,
-                offset_m,
-                preview_s,
-            } => vec![
-                ("maneuver.steering.start_m", *start_m, FINITE),
-                ("maneuver.steering.length_m", *length_m, POSITIVE),
-                ("maneuver.steering.offset_m", *offset_m, FINITE),
-                ("maneuver.steering.preview_s", *preview_s, POSITIVE),
-            ],
-        }
-    }
-}
-
-impl BrakeInput {
-    /// Its values with their conditions (a table's times are checked where it is built).
-    fn checks(&self) -> Vec<Check> {
-        let pressure: Condition = (
-            non_negative,
-            "finite pressures >= 0 (the line pressure of the master cylinder)",
-        );
-        match self {
-            Self::None => vec![],
-            Self::Step {
-                start_s,
-                ramp_s,
-                pressure_bar,
-            } => vec![
-                ("maneuver.brake.start_s", *start_s, FINITE),
-                ("maneuver.brake.ramp_s", *ramp_s, RAMP),
-                ("maneuver.brake.pressure_bar", *pressure_bar, pressure),
-            ],
-            Self::Table { pressure_bar, .. } => pressure_bar
-                .iter()
-                .map(|&p| ("maneuver.brake.pressure_bar", p, pressure))
-                .collect(),
-        }
-    }
-}
-
-impl SpeedInput {
-    /// Its values with their conditions.
-    fn checks(&self) -> Vec<Check> {
-        // The driveline has no reverse gear: the controller can only drive forwards.
-        let forward: Condition = (
-            non_negative,
-            "finite, and a speed >= 0 (the six-speed automatic has no reverse)",
-        );
-        match self {
-            Self::None | Self::Hold => vec![],
-            Self::Target { speed_kmh } => {
-                vec![("maneuver.speed.speed_kmh", *speed_kmh, forward)]
-            }
-            Self::Ramp {
-                accel_mps2,
-                max_speed_kmh,
-            } => vec![
-                ("maneuver.speed.accel_mps2", *accel_mps2, forward),
-                ("maneuver.speed.max_speed_kmh", *max_speed_kmh, forward),
-            ],
-        }
-    }
-}
-
 /// Value of a schedule at `t`.
 fn linear(t_table: &Table, t: f64) -> f64 {
     t_table.value(t)
@@ -334,22 +209,83 @@ impl ManeuverConfig {
     /// An error naming the first value out of its range (tables are checked where they
     /// are built).
     fn validate(&self) -> Result<(), VehicleError> {
-        let period: Check = (
-            "maneuver.controller_period_s",
-            self.controller_period_s,
-            (positive, "a period > 0"),
-        );
-        let checks = std::iter::once(period)
-            .chain(self.steering.checks())
-            .chain(self.brake.checks())
-            .chain(self.speed.checks());
-        for (key, value, (valid, expected)) in checks {
-            if !valid(value) {
-                return Err(VehicleError::BadParameter {
-                    key: key.into(),
-                    value,
-                    expected: expected.into(),
-                });
+        positive("maneuver.controller_period_s", self.controller_period_s)?;
+        match self.steering {
+            SteeringInput::None | SteeringInput::Table { .. } => {}
+            SteeringInput::Step {
+                start_s,
+                ramp_s,
+                angle_deg,
+            } => {
+                finite("maneuver.steering.start_s", start_s)?;
+                non_negative("maneuver.steering.ramp_s", ramp_s)?;
+                finite("maneuver.steering.angle_deg", angle_deg)?;
+            }
+            SteeringInput::Sine {
+                start_s,
+                amplitude_deg,
+                frequency_hz,
+                cycles,
+            } => {
+                finite("maneuver.steering.start_s", start_s)?;
+                finite("maneuver.steering.amplitude_deg", amplitude_deg)?;
+                positive("maneuver.steering.frequency_hz", frequency_hz)?;
+                positive("maneuver.steering.cycles", cycles)?;
+            }
+            SteeringInput::Circle {
+                radius_m,
+                preview_s,
+            } => {
+                if !(radius_m.is_finite() && radius_m.abs() > 1.0) {
+                    return Err(VehicleError::BadParameter {
+                        key: "maneuver.steering.radius_m".into(),
+                        value: radius_m,
+                        expected: "|radius| > 1 m".into(),
+                    });
+                }
+                non_negative("maneuver.steering.preview_s", preview_s)?;
+            }
+            SteeringInput::LaneChange {
+                start_m,
+                length_m,
+                offset_m,
+                preview_s,
+            } => {
+                finite("maneuver.steering.start_m", start_m)?;
+                positive("maneuver.steering.length_m", length_m)?;
+                finite("maneuver.steering.offset_m", offset_m)?;
+                positive("maneuver.steering.preview_s", preview_s)?;
+            }
+        }
+        match &self.brake {
+            BrakeInput::None => {}
+            BrakeInput::Step {
+                start_s,
+                ramp_s,
+                pressure_bar,
+            } => {
+                finite("maneuver.brake.start_s", *start_s)?;
+                non_negative("maneuver.brake.ramp_s", *ramp_s)?;
+                non_negative("maneuver.brake.pressure_bar", *pressure_bar)?;
+            }
+            BrakeInput::Table { pressure_bar, .. } => {
+                for &p in pressure_bar {
+                    non_negative("maneuver.brake.pressure_bar", p)?;
+                }
+            }
+        }
+        // The driveline has no reverse gear: the controller can only drive forwards.
+        match self.speed {
+            SpeedInput::None | SpeedInput::Hold => {}
+            SpeedInput::Target { speed_kmh } => {
+                non_negative("maneuver.speed.speed_kmh", speed_kmh)?;
+            }
+            SpeedInput::Ramp {
+                accel_mps2,
+                max_speed_kmh,
+            } => {
+                non_negative("maneuver.speed.accel_mps2", accel_mps2)?;
+                non_negative("maneuver.speed.max_speed_kmh", max_speed_kmh)?;
             }
         }
         match self.abs.and_then(|a| a.invalid()) {
