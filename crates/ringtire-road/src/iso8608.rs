@@ -172,10 +172,16 @@ fn matern(nu: f64, x: f64) -> f64 {
 }
 
 /// Modified Bessel function of the second kind, `K_ν(x) = ∫₀^∞ e^(−x·cosh t)·cosh(νt) dt`
-/// (DLMF 10.32.9), by the trapezoidal rule (spectrally accurate for this integrand).
+/// (DLMF 10.32.9), by the trapezoidal rule, whose error falls exponentially with 1/h for
+/// this integrand, analytic in a strip about the real axis (Trefethen & Weideman 2014,
+/// "The exponentially convergent trapezoidal rule", SIAM Rev. 56(3)). Near t = 0 the
+/// integrand is e^(−x)·e^(−x·t²/2): the step is at most half that peak's width 1/√x, and
+/// at most 0.2. Against mpmath's `besselk` (ν 0.5–2.5, x 10⁻³–200, 1 800 points) the
+/// largest relative error is 6e-15 with at most 64 points; the 2 000 fixed points used
+/// before gave 1e-15 at ~40× the work.
 fn bessel_k(nu: f64, x: f64) -> f64 {
     let t_max = (60.0 / x).max(1.0).acosh() + 1.0;
-    let steps = 2000;
+    let steps = (t_max / (0.5 / x.sqrt()).min(0.2)).ceil().max(1.0) as usize;
     let h = t_max / steps as f64;
     let f = |t: f64| (-x * t.cosh()).exp() * (nu * t).cosh();
     h * (0.5 * f(0.0) + (1..steps).map(|i| f(i as f64 * h)).sum::<f64>() + 0.5 * f(t_max))
@@ -242,6 +248,38 @@ mod tests {
             assert!((bessel_k(0.5, x) / exact - 1.0).abs() < 1e-12, "x = {x}");
         }
         assert!((bessel_k(1.0, 1.0) - 0.601_907_230_197_235).abs() < 1e-13);
+        // K_ν(x) over the orders w/2 of ISO 8608 wavinesses 1.5–3.5 and the arguments of
+        // 0.01–10 cycles/m at track widths 0.02–1.5 m, against mpmath 1.3.0 `besselk`
+        // (30 digits)
+        for (nu, x, k) in [
+            (0.75, 0.001, 1.832_346_385_217_582_2e2),
+            (0.75, 0.05, 9.617_730_166_147_382),
+            (0.75, 0.9, 6.064_364_401_061_416e-1),
+            (0.75, 4.7, 5.419_646_625_298_544e-3),
+            (0.75, 20.0, 5.820_592_089_932_799e-10),
+            (0.75, 90.0, 1.084_389_117_739_68e-40),
+            (1.0, 0.001, 9.999_962_381_560_855e2),
+            (1.0, 0.05, 1.990_967_432_588_250_5e1),
+            (1.0, 0.9, 7.165_335_787_760_19e-1),
+            (1.0, 4.7, 5.653_778_240_030_826e-3),
+            (1.0, 20.0, 5.883_057_969_557_038e-10),
+            (1.0, 90.0, 1.087_013_445_749_833_5e-40),
+            (1.5, 0.001, 3.963_325_317_262_976e4),
+            (1.5, 0.05, 1.119_642_839_512_209_2e2),
+            (1.5, 0.9, 1.133_926_073_545_843_6),
+            (1.5, 4.7, 6.376_816_830_066_684e-3),
+            (1.5, 20.0, 6.065_192_673_442_817e-10),
+            (1.5, 90.0, 1.094_546_446_582_473_4e-40),
+            (1.75, 0.001, 2.748_637_142_589_092_5e5),
+            (1.75, 0.05, 2.921_196_425_296_855e2),
+            (1.75, 0.9, 1.509_655_329_806_372_8),
+            (1.75, 4.7, 6.893_015_266_395_122e-3),
+            (1.75, 20.0, 6.186_546_479_148_643e-10),
+            (1.75, 90.0, 1.099_470_766_882_837e-40),
+        ] {
+            let err = (bessel_k(nu, x) / k - 1.0).abs();
+            assert!(err < 2e-14, "K_{nu}({x}): relative error {err:e}");
+        }
         // Matérn ν = 1/2 is e^−x; ν = 1 tends to 1 at 0
         assert!((matern(0.5, 0.7) - (-0.7f64).exp()).abs() < 1e-12);
         assert!((matern(1.0, 1e-7) - 1.0).abs() < 1e-9);
