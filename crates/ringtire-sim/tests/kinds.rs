@@ -250,6 +250,34 @@ fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
     assert!(msg.contains("maneuver.abs.dump_slip"), "{msg}");
 }
 
+/// The seed's finding for its emergency steer-and-brake maneuver, that the ABS stop is
+/// longer on the rough road than on the smooth one (seed "Emergency Steering and Braking
+/// Maneuver": +0.8 m), holds on four other realisations of the bad-asphalt road, not only
+/// on the shipped scenario's seed 2016 (there +2.0 m; seeds 1–12 give +1.6 to +2.9 m,
+/// `docs/vehicle.md`).
+#[test]
+fn the_emergency_stop_is_longer_on_every_rough_road_realisation() {
+    let tmp = scratch("emergency");
+    let dir = tmp.path();
+    let text = std::fs::read_to_string(root().join("scenarios/emergency_steer_brake_65kph.toml"))
+        .unwrap()
+        .replace("../data/", &format!("{}/data/", root().display()));
+    assert!(text.contains("seed = 2016"));
+    for seed in 1..=4 {
+        let path = dir.join(format!("seed{seed}.toml"));
+        std::fs::write(
+            &path,
+            text.replace("seed = 2016", &format!("seed = {seed}")),
+        )
+        .unwrap();
+        let s = run_scenario(&path, &dir.join(format!("out{seed}"))).unwrap();
+        let rough = s.metrics["braking_distance_m"].as_f64().unwrap();
+        let longer = s.metrics["delta_braking_distance_m"].as_f64().unwrap();
+        println!("seed {seed}: {rough:.2} m, {longer:+.2} m against the smooth road");
+        assert!(longer > 0.0, "seed {seed}: {longer} m");
+    }
+}
+
 /// A negative or non-finite brake pressure is an error naming its key (the brakes would
 /// otherwise clamp it to no braking without a word); so is a negative target speed (the
 /// controller would stop the car and hold it).
