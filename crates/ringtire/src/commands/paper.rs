@@ -1,10 +1,13 @@
 //! `ringtire paper`: the seed paper's study. Runs every scenario in `scenarios/` (the
 //! oblique-cleat validation on the rig, the vehicle maneuvers) into `<out>/<name>/` and
-//! writes `<out>/index.html` linking their reports. A failing scenario is reported and the
+//! writes `<out>/index.html` linking their reports. The scenarios run in parallel, one per
+//! core (each is independent: its own road, models and output folder), and their lines are
+//! printed in name order once all have finished. A failing scenario is reported and the
 //! others still run; the command fails at the end if any did.
 
 use std::path::{Path, PathBuf};
 
+use rayon::prelude::*;
 use ringtire_sim::output::index::{Entry, write_index};
 
 use crate::{CliResult, say};
@@ -15,21 +18,26 @@ const SCENARIOS: &str = "scenarios";
 pub fn run(out: &Path) -> CliResult {
     let files = scenario_files(Path::new(SCENARIOS))?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let mut entries = Vec::new();
-    for file in &files {
-        let name = file
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let result = ringtire_sim::run_scenario(file, &out.join(&name)).map_err(|e| e.to_string());
-        match &result {
+    let entries: Vec<Entry> = files
+        .par_iter()
+        .map(|file| {
+            let name = file
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            let result =
+                ringtire_sim::run_scenario(file, &out.join(&name)).map_err(|e| e.to_string());
+            Entry { name, result }
+        })
+        .collect();
+    for Entry { name, result } in &entries {
+        match result {
             Ok(s) => say(format_args!(
                 "{name}: ok, {:.3} s simulated, {:.1}× real time",
                 s.simulated_s, s.real_time_factor
             ))?,
             Err(e) => eprintln!("{name}: FAILED: {e}"),
         }
-        entries.push(Entry { name, result });
     }
     write_index(
         out,
