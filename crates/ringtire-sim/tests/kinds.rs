@@ -13,6 +13,14 @@ fn root() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
 }
 
+/// The text of the shipped scenario `scenarios/<name>.toml` with its data paths made
+/// absolute (so it can be written and run from any folder).
+fn shipped(name: &str) -> String {
+    std::fs::read_to_string(root().join(format!("scenarios/{name}.toml")))
+        .unwrap()
+        .replace("../data/", &format!("{}/data/", root().display()))
+}
+
 fn rig_scenario(extra_rig: &str) -> String {
     let tir = root().join("data/tir/TNO_car205_60R15.tir");
     format!(
@@ -242,10 +250,7 @@ fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
     println!("locked {locked:.2} m, ABS {abs:.2} m");
     assert!(abs < 0.9 * locked, "ABS {abs} m against locked {locked} m");
 
-    let text = std::fs::read_to_string(root().join("scenarios/straight_brake_abs.toml"))
-        .unwrap()
-        .replace("abs = {}", "abs = { dump_slip = 1.5 }")
-        .replace("../data/", &format!("{}/data/", root().display()));
+    let text = shipped("straight_brake_abs").replace("abs = {}", "abs = { dump_slip = 1.5 }");
     let msg = error_of(dir, "bad_abs.toml", &text);
     assert!(msg.contains("maneuver.abs.dump_slip"), "{msg}");
 }
@@ -259,9 +264,7 @@ fn the_abs_scenario_stops_shorter_than_the_locked_wheel_scenario() {
 fn the_emergency_stop_is_longer_on_every_rough_road_realisation() {
     let tmp = scratch("emergency");
     let dir = tmp.path();
-    let text = std::fs::read_to_string(root().join("scenarios/emergency_steer_brake_65kph.toml"))
-        .unwrap()
-        .replace("../data/", &format!("{}/data/", root().display()));
+    let text = shipped("emergency_steer_brake_65kph");
     assert!(text.contains("seed = 2016"));
     for seed in 1..=4 {
         let path = dir.join(format!("seed{seed}.toml"));
@@ -285,9 +288,7 @@ fn the_emergency_stop_is_longer_on_every_rough_road_realisation() {
 fn a_negative_brake_pressure_is_an_error() {
     let tmp = scratch("negbrake");
     let dir = tmp.path();
-    let text = std::fs::read_to_string(root().join("scenarios/straight_brake.toml"))
-        .unwrap()
-        .replace("../data/", &format!("{}/data/", root().display()));
+    let text = shipped("straight_brake");
     assert!(text.contains("pressure_bar = 150.0"));
     for bad in ["-150.0", "nan"] {
         let msg = error_of(
@@ -344,10 +345,7 @@ fn a_cleat_above_the_cams_range_warns() {
 /// before it starts, not an abort of the allocator.
 #[test]
 fn a_recording_too_large_to_hold_is_an_error() {
-    let text = std::fs::read_to_string(root().join("scenarios/straight_brake.toml"))
-        .unwrap()
-        .replace("../data/", &format!("{}/data/", root().display()))
-        .replace("duration_s = 8.0", "duration_s = 1e7");
+    let text = shipped("straight_brake").replace("duration_s = 8.0", "duration_s = 1e7");
     let tmp = scratch("huge");
     let msg = error_of(tmp.path(), "huge.toml", &text);
     assert!(
