@@ -1,5 +1,6 @@
 //! `run_scenario` on the real models: the fixed-axle rig (rigid ring, 3D enveloping, over a
-//! cleat, with a smooth baseline) and the vehicle (the project's straight-line brake test).
+//! cleat, with a smooth baseline), the vehicle (the project's straight-line brake tests, the
+//! seed's emergency stop on several road realisations) and every shipped scenario.
 
 mod common;
 
