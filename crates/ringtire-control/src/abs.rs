@@ -24,7 +24,11 @@
 //!
 //! V is the measured forward speed of the body (an exact vehicle-speed estimate, as in
 //! simulation studies of ABS logic); R is each wheel's rolling radius learnt while it rolls
-//! freely (V/ω before the first brake application). Below `min_speed` the ABS hands the
+//! freely (V/ω before the first brake application). ω is the wheel's spin at the sample
+//! (`wheel_speed = "sampled"`, an ideal sensor) or its mean over the ABS period since the
+//! last sample (`"period_mean"`: the rotation over the period divided by it, what a
+//! controller counting a tone wheel's teeth over its period measures; the belt's 35–90 Hz
+//! rotation modes, which a 200 Hz sample aliases, are averaged out). Below `min_speed` the ABS hands the
 //! driver's pressure through, so the car can stop and stand. Sampled with its own period
 //! and held in between, like the other controllers.
 
@@ -55,6 +59,20 @@ pub struct AbsConfig {
     pub min_speed_kmh: f64,
     /// Sample period [s].
     pub period_s: f64,
+    /// What the controller takes for a wheel's spin at a sample.
+    pub wheel_speed: WheelSpeedSignal,
+}
+
+/// What the ABS takes for a wheel's spin at a sample (`wheel_speed = "…"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WheelSpeedSignal {
+    /// The spin at the sample instant.
+    #[default]
+    Sampled,
+    /// The mean spin since the previous sample: the rotation over the period (the
+    /// trapezoidal integral of the spin given at each update) divided by its duration.
+    PeriodMean,
 }
 
 impl Default for AbsConfig {
@@ -72,6 +90,7 @@ impl Default for AbsConfig {
             dump_rate_bar_per_s: 1500.0,
             min_speed_kmh: 5.0,
             period_s: 0.005,
+            wheel_speed: WheelSpeedSignal::Sampled,
         }
     }
 }
@@ -160,6 +179,10 @@ pub struct SlipThresholdAbs {
     since: [f64; 4],
     /// Pressure command per wheel [Pa], held between samples.
     pressure: [f64; 4],
+    /// Each wheel's rotation [rad] and the time [s] since the last sample, and the time and
+    /// spins of the last update (for `WheelSpeedSignal::PeriodMean`).
+    rotation: ([f64; 4], f64),
+    last_update: Option<(f64, [f64; 4])>,
 }
 
 impl SlipThresholdAbs {
@@ -175,6 +198,8 @@ impl SlipThresholdAbs {
             last_spin: [0.0; 4],
             since: [0.0; 4],
             pressure: [0.0; 4],
+            rotation: ([0.0; 4], 0.0),
+            last_update: None,
         }
     }
 
@@ -183,29 +208,52 @@ impl SlipThresholdAbs {
         self.mode
     }
 
-    /// The slip s = (V − ω·R)/V of each wheel at `m` (0 below 0.1 m/s).
-    pub fn slips(&self, m: &Measurements) -> [f64; 4] {
+    /// The slip s = (V − ω·R)/V of each wheel at body speed `speed` [m/s] and spins `spin`
+    /// [rad/s] (0 below 0.1 m/s).
+    pub fn slips(&self, speed: f64, spin: &[f64; 4]) -> [f64; 4] {
         std::array::from_fn(|i| {
-            if m.speed > 0.1 {
-                (m.speed - m.wheel_spin[i] * self.radius[i]) / m.speed
+            if speed > 0.1 {
+                (speed - spin[i] * self.radius[i]) / speed
             } else {
                 0.0
             }
         })
     }
 
+    /// Add the rotation since the last update to each wheel's, and return the spins the
+    /// controller sees if a sample is due now (`WheelSpeedSignal`).
+    fn wheel_speed(&mut self, m: &Measurements) -> [f64; 4] {
+        if let Some((t, spin)) = self.last_update
+            && m.time > t
+        {
+            let dt = m.time - t;
+            for ((angle, before), now) in self.rotation.0.iter_mut().zip(spin).zip(m.wheel_spin) {
+                *angle += 0.5 * (before + now) * dt;
+            }
+            self.rotation.1 += dt;
+        }
+        self.last_update = Some((m.time, m.wheel_spin));
+        let (angle, elapsed) = self.rotation;
+        match self.config.wheel_speed {
+            WheelSpeedSignal::PeriodMean if elapsed > 0.0 => angle.map(|a| a / elapsed),
+            _ => m.wheel_spin,
+        }
+    }
+
     /// Brake pressure per wheel [Pa] for the driver's `demand` [Pa] at `m`.
     pub fn update(&mut self, m: &Measurements, demand: [f64; 4]) -> [f64; 4] {
+        let spin = self.wheel_speed(m);
         if !self.sampler.due(m.time) {
             return std::array::from_fn(|i| self.pressure[i].min(demand[i]));
         }
+        self.rotation = ([0.0; 4], 0.0);
         let c = self.config;
         let dt = self.sampler.period();
-        let slips = self.slips(m);
+        let slips = self.slips(m.speed, &spin);
         for i in 0..4 {
             let braking = demand[i] > 0.0;
-            if !braking && m.speed > 1.0 && m.wheel_spin[i] > 0.0 {
-                self.radius[i] = m.speed / m.wheel_spin[i];
+            if !braking && m.speed > 1.0 && spin[i] > 0.0 {
+                self.radius[i] = m.speed / spin[i];
             }
             if !braking || m.speed < c.min_speed_kmh / 3.6 {
                 self.enter(i, AbsMode::Open, m.time);
@@ -216,7 +264,7 @@ impl SlipThresholdAbs {
             let s = slips[i];
             let growing = s > self.last_slip[i];
             let recovering = s < self.last_slip[i];
-            let decel = (self.last_spin[i] - m.wheel_spin[i]) * self.radius[i] / dt;
+            let decel = (self.last_spin[i] - spin[i]) * self.radius[i] / dt;
             let locking = decel > c.hold_decel_mps2;
             let pulse_over = m.time - self.since[i] >= c.dump_pulse_s - 1e-9;
             let next = match self.mode[i] {
@@ -246,7 +294,7 @@ impl SlipThresholdAbs {
             };
         }
         self.last_slip = slips;
-        self.last_spin = m.wheel_spin;
+        self.last_spin = spin;
         self.pressure
     }
 
@@ -319,6 +367,44 @@ mod tests {
         // Between samples the held command is returned, never above the demand.
         let p = abs.update(&measurements(0.031, 20.0, [0.0; 4]), [50.0 * BAR; 4]);
         assert_eq!(p, [50.0 * BAR; 4]);
+    }
+
+    /// A wheel whose spin oscillates at 200 Hz, once per 5 ms ABS period, and is at its
+    /// lowest at every sample: the sampled signal sees a steady slip of 0.25 and dumps; the
+    /// period mean sees the mean slip 0.10 (the trapezoidal sum of a cosine over one whole
+    /// period in five steps is zero) and lets the driver's pressure through.
+    #[test]
+    fn the_period_mean_averages_out_what_the_sample_aliases() {
+        let (v, r) = (20.0, 0.3);
+        let free = v / r;
+        let spin = |t: f64| {
+            if t < 0.0095 {
+                free
+            } else {
+                free * (0.9 - 0.15 * (2.0 * std::f64::consts::PI * 200.0 * t).cos())
+            }
+        };
+        let run = |wheel_speed| {
+            let c = AbsConfig {
+                hold_decel_mps2: 1e9,
+                wheel_speed,
+                ..AbsConfig::default()
+            };
+            let mut abs = SlipThresholdAbs::new(c, 0.31);
+            let mut p = [0.0; 4];
+            for k in 0..=15 {
+                let t = k as f64 * 1e-3;
+                let demand = if t < 0.0095 { 0.0 } else { 100.0 * BAR };
+                p = abs.update(&measurements(t, v, [spin(t); 4]), [demand; 4]);
+            }
+            (abs.modes()[0], p[0])
+        };
+        let (mode, p) = run(WheelSpeedSignal::Sampled);
+        assert!(mode != AbsMode::Open && p < 100.0 * BAR, "{mode:?} {p}");
+        assert_eq!(
+            run(WheelSpeedSignal::PeriodMean),
+            (AbsMode::Open, 100.0 * BAR)
+        );
     }
 
     #[test]

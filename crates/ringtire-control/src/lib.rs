@@ -11,7 +11,7 @@ pub mod abs;
 pub mod path;
 pub mod speed;
 
-pub use abs::{AbsConfig, AbsMode, SlipThresholdAbs};
+pub use abs::{AbsConfig, AbsMode, SlipThresholdAbs, WheelSpeedSignal};
 pub use path::{CircleFollower, LaneChange, LaneChangeFollower, SingleTrack};
 pub use speed::{SpeedCommand, SpeedController};
 
