@@ -13,7 +13,13 @@
 //! front kingpin moment (aligning moment plus mechanical trail). The steer angle is
 //! δ = A/R + K·a_y; K is solved for directly from the linear equations.
 //! First-order effects only: load-transfer changes of cornering stiffness are
-//! second order in a_y and are left out, as in the classical theory.
+//! second order in a_y and are left out, as in the classical theory. The lateral load
+//! transfer does act at first order through each tire's straight-running force and moment,
+//! which static toe and camber (and the tire's own offsets) make non-zero: their load
+//! sensitivities ∂Fy/∂Fz, ∂Mz/∂Fz times the transfer (elastic through the roll stiffness,
+//! geometric through the roll centres and the unsprung masses) are in the balance. With
+//! the default car and the TNO tire they add 0.09 deg/g to K (2.85 → 2.93 deg/g) and
+//! bring the circle's simulated gradient within 3 % of K (6 % without them).
 
 // The per-wheel loop indexes several per-wheel arrays at once.
 #![allow(clippy::needless_range_loop)]
@@ -46,12 +52,16 @@ pub struct LinearGradients {
 /// Small-slip coefficients of one tire at its static state.
 #[derive(Debug, Clone, Copy)]
 struct TireCoefficients {
-    /// ∂Fy/∂δ [N/rad], ∂Fy/∂θx [N/rad], ∂Mz/∂δ, ∂Mz/∂θx [N m/rad], ∂Fz/∂(−z) [N/m].
+    /// ∂Fy/∂δ [N/rad], ∂Fy/∂θx [N/rad], ∂Mz/∂δ, ∂Mz/∂θx [N m/rad], ∂Fz/∂(−z) [N/m],
+    /// and the load sensitivities of the straight-running force and moment ∂Fy/∂Fz [-],
+    /// ∂Mz/∂Fz [m].
     c_steer: f64,
     c_roll: f64,
     n_steer: f64,
     n_roll: f64,
     k_vertical: f64,
+    fy_load: f64,
+    mz_load: f64,
 }
 
 fn coefficients<T: Tire>(tire: &T, input: &TireInput) -> TireCoefficients {
@@ -82,12 +92,15 @@ fn coefficients<T: Tire>(tire: &T, input: &TireInput) -> TireCoefficients {
         p_EC_E: input.p_EC_E + Vec3::z() * dz,
         ..*input
     };
+    let (d, u) = (eval(&down), eval(&up));
     TireCoefficients {
         c_steer: (sp.fy - sm.fy) / (2.0 * eps),
         c_roll: (rp.fy - rm.fy) / (2.0 * eps),
         n_steer: (sp.mz - sm.mz) / (2.0 * eps),
         n_roll: (rp.mz - rm.mz) / (2.0 * eps),
-        k_vertical: (eval(&down).fz - eval(&up).fz) / (2.0 * dz),
+        k_vertical: (d.fz - u.fz) / (2.0 * dz),
+        fy_load: (d.fy - u.fy) / (d.fz - u.fz),
+        mz_load: (d.mz - u.mz) / (d.fz - u.fz),
     }
 }
 
@@ -123,6 +136,20 @@ pub fn steady_state_gradients<T: Tire>(
     let h_axis = rcf + (rcr - rcf) * a_s / l;
     let h_arm = p.mass.cg_height - h_axis;
     let roll = ms * h_arm / (kf + kr - ms * GRAVITY * h_arm);
+    // Lateral load transfer per unit a_y at each axle (to the outer, right wheels for
+    // a_y > 0): the elastic part K_φ·dφ/da_y, the sprung mass's share through the roll
+    // centre and the unsprung masses at their wheel centres, over the track.
+    let transfer = |i: usize| {
+        let axle = p.axle(i);
+        let (k_eff, rc, share) = if i < 2 {
+            (kf, rcf, (l - a_s) / l)
+        } else {
+            (kr, rcr, a_s / l)
+        };
+        let unsprung = 2.0 * vehicle.corner(i).mass * axle.wheel_centre_height;
+        let side = if i.is_multiple_of(2) { -1.0 } else { 1.0 };
+        side * (k_eff * roll + ms * share * rc + unsprung) / axle.track
+    };
     // Per-wheel linear force model, solved for (δ_kin, β, δ_col) at (a_y, 1/R).
     let ratio = overall_ratio(&p.steering);
     let col = 1.0 / (ratio * ratio * p.steering.column_stiffness);
@@ -150,17 +177,21 @@ pub fn steady_state_gradients<T: Tire>(
             // ψ = δ_kin·[front] + δ_col·[front] + roll_steer − β − x·curvature + c_s·Fy
             let front = if i < 2 { 1.0 } else { 0.0 };
             let g = Vector3::new(cf.c_steer * front, -cf.c_steer, cf.c_steer * front) / denom;
-            let g0 = (cf.c_steer * (roll_steer - x * curvature) + cf.c_roll * roll_camber) / denom;
+            let load = transfer(i) * ay;
+            let g0 = (cf.c_steer * (roll_steer - x * curvature)
+                + cf.c_roll * roll_camber
+                + cf.fy_load * load)
+                / denom;
             // Mz = N·ψ + Nθ·θ with ψ = (Fy − Kθ θ)/C, θ = roll_camber + c_γ Fy.
             let psi_of = |fy0: f64, fyv: Vector3<f64>| {
                 let theta = (
                     roll_camber + c.camber_per_lateral * fy0,
                     c.camber_per_lateral * fyv,
                 );
-                let psi0 = (fy0 - cf.c_roll * theta.0) / cf.c_steer;
+                let psi0 = (fy0 - cf.c_roll * theta.0 - cf.fy_load * load) / cf.c_steer;
                 let psiv = (fyv - cf.c_roll * theta.1) / cf.c_steer;
                 (
-                    cf.n_steer * psi0 + cf.n_roll * theta.0,
+                    cf.n_steer * psi0 + cf.n_roll * theta.0 + cf.mz_load * load,
                     cf.n_steer * psiv + cf.n_roll * theta.1,
                 )
             };

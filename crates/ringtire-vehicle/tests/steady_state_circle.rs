@@ -165,6 +165,31 @@ fn mf_vehicle_circle_at_the_bench_step() {
     mf_circle(0.01);
 }
 
+/// Other cars than the default one, on MF tires at the bench step: the centre of gravity
+/// 0.25 m further back or 0.15 m higher, and the roll stiffness moved to the rear (front
+/// anti-roll bar ×0.3, rear ×3). Measured: understeer within 3.1, 5.6 and 5.8 % of the
+/// linear theory (5.8, 9.3 and 9.9 % before its load-transfer term), roll within 3.1, 7.2
+/// and 3.0 %.
+#[test]
+fn other_cars_match_linear_theory_too() {
+    let base = default_file().to_params().unwrap();
+    let mut back = base.clone();
+    back.mass.cg_to_front_axle += 0.25;
+    let mut high = base.clone();
+    high.mass.cg_height += 0.15;
+    let mut rear_bar = base.clone();
+    rear_bar.front.anti_roll_bar *= 0.3;
+    rear_bar.rear.anti_roll_bar *= 3.0;
+    for (name, params) in [("CG back", back), ("CG high", high), ("rear bar", rear_bar)] {
+        let init = ringtire_vehicle::InitialConditions {
+            speed: 20.0 / 3.6,
+            ..Default::default()
+        };
+        let v = Vehicle::new(params, mf_tire(), init, &flat()).unwrap();
+        check_circle(name, v, 0.01);
+    }
+}
+
 fn mf_circle(h: f64) {
     let v = vehicle_at(mf_tire(), 20.0 / 3.6);
     let mu = lateral_mu(&v);
