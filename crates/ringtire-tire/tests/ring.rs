@@ -187,38 +187,31 @@ fn static_wrench(tire: &RigidRing, start: &RingState, p: Vec3, r: Rot3) -> (Vec3
     (out.f_hub_E, out.m_hub_E, s)
 }
 
-#[test]
-fn static_stiffnesses_equal_the_tir_values() {
-    // .tir: LONGITUDINAL_STIFFNESS 381913.4 N/m, LATERAL_STIFFNESS 157632.5 N/m,
-    // YAW_STIFFNESS 5000 N m/rad, VERTICAL_STIFFNESS 209651.5 N/m, all at FNOMIN 4000 N.
-    let tire = ring();
-    // Height that carries 4000 N at rest.
+/// The static stiffnesses (Cx, Cy, Cψ, Cz) of `tire` (unloaded radius `r0` [m]) standing
+/// on a flat road at load `fz` [N]: the rim moved, the belt held where it is in space, so the sidewall, the residual
+/// springs and the tread (through the slip states) all take up the displacement.
+fn static_stiffnesses(tire: &RigidRing, r0: f64, fz: f64) -> [f64; 4] {
+    // Height that carries fz at rest.
     let at = |z: f64| {
         let input = TireInput::at_rest(Vec3::new(0.0, 0.0, z));
         let s = tire.initial_state(&input);
         (tire.evaluate(&s, &input).1.f_hub_E.z, s)
     };
-    let (mut lo, mut hi) = (0.25, 0.32);
+    let (mut lo, mut hi) = (0.6 * r0, r0);
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        if at(mid).0 > 4000.0 {
-            lo = mid
-        } else {
-            hi = mid
-        }
+        if at(mid).0 > fz { lo = mid } else { hi = mid }
     }
     let z0 = 0.5 * (lo + hi);
     let s0 = at(z0).1;
     let base = Vec3::new(0.0, 0.0, z0);
-    let (f0, m0, s_eq) = static_wrench(&tire, &s0, base, Rot3::identity());
-    // Move the rim; the belt stays where it is in space, so the sidewall, the residual
-    // springs and the tread (through the slip states) all take up the displacement.
+    let (f0, m0, s_eq) = static_wrench(tire, &s0, base, Rot3::identity());
     let moved = |dp: Vec3, dpsi: f64| {
         let mut s = s_eq;
         s.belt_offset -= dp;
         s.belt_rotation.z -= dpsi;
         static_wrench(
-            &tire,
+            tire,
             &s,
             base + dp,
             Rot3::from_axis_angle(&Vec3::z_axis(), dpsi),
@@ -231,19 +224,56 @@ fn static_stiffnesses_equal_the_tir_values() {
     let (fzp, _, _) = moved(Vec3::new(0.0, 0.0, -d), 0.0);
     let (fzm, _, _) = moved(Vec3::new(0.0, 0.0, d), 0.0);
     // The tyre's force on the rim opposes the displacement.
-    let cx = -(fx.x - f0.x) / d;
-    let cy = -(fy.y - f0.y) / d;
-    let cpsi = -(mz.z - m0.z) / 1e-3;
-    let cz = (fzp.z - fzm.z) / (2.0 * d);
+    [
+        -(fx.x - f0.x) / d,
+        -(fy.y - f0.y) / d,
+        -(mz.z - m0.z) / 1e-3,
+        (fzp.z - fzm.z) / (2.0 * d),
+    ]
+}
+
+#[test]
+fn static_stiffnesses_equal_the_tir_values() {
+    // .tir: LONGITUDINAL_STIFFNESS 381913.4 N/m, LATERAL_STIFFNESS 157632.5 N/m,
+    // YAW_STIFFNESS 5000 N m/rad, VERTICAL_STIFFNESS 209651.5 N/m, all at FNOMIN 4000 N.
+    let tire = ring();
+    assert!(tire.warnings().is_empty(), "{:?}", tire.warnings());
+    let got = static_stiffnesses(&tire, 0.3135, 4000.0);
     for (name, got, want) in [
-        ("Cx", cx, 381_913.4),
-        ("Cy", cy, 157_632.5),
-        ("Cpsi", cpsi, 5000.0),
-        ("Cz", cz, 209_651.5),
+        ("Cx", got[0], 381_913.4),
+        ("Cy", got[1], 157_632.5),
+        ("Cpsi", got[2], 5000.0),
+        ("Cz", got[3], 209_651.5),
     ] {
         println!("static {name}: {got:.1} vs .tir {want}");
         assert!((got / want - 1.0).abs() < 0.02, "{name}: {got} vs {want}");
     }
+}
+
+/// MFeval's MF 6.1 sample file: its belt (FREQ_LAT 40 Hz, FREQ_YAW 50 Hz, BELT_MASS 7 kg,
+/// BELT_IXX 0.34 kg m²) is laterally softer, sidewall and camber in series, than its
+/// LATERAL_STIFFNESS of 235337 N/m, so no residual spring can reach it: the ring is
+/// built with the residual capped, says so in its warnings, and meets the file's other
+/// three stiffnesses (measured: Cx +0.08 %, Cψ 0.00 %, Cz +0.17 %, Cy −38.5 %).
+#[test]
+fn a_lateral_stiffness_the_belt_cannot_reach_is_a_warning() {
+    let mf = MagicFormula::from_file("../../data/tir/MagicFormula61_Paramerters.tir".as_ref())
+        .expect("MF 6.1 sample tir parses");
+    let r0 = mf.params().c.dimension.unloaded_radius;
+    let tire = RigidRing::new(mf, &RingOverrides::default()).unwrap();
+    let warnings = tire.warnings();
+    assert!(
+        warnings.len() == 1 && warnings[0].contains("LATERAL_STIFFNESS"),
+        "{warnings:?}"
+    );
+    let got = static_stiffnesses(&tire, r0, 6752.0);
+    println!("MF 6.1 sample static {got:.1?}; {}", warnings[0]);
+    // .tir: LONGITUDINAL_STIFFNESS 407611.8 N/m, YAW_STIFFNESS 5000 N m/rad,
+    // VERTICAL_STIFFNESS 322913 N/m at FNOMIN 6752 N.
+    for (got, want) in [(got[0], 407_611.8), (got[2], 5000.0), (got[3], 322_913.0)] {
+        assert!((got / want - 1.0).abs() < 0.02, "{got} vs {want}");
+    }
+    assert!(got[1] < 0.7 * 235_336.8, "Cy {}", got[1]);
 }
 
 #[test]

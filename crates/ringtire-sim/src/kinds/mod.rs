@@ -76,6 +76,7 @@ pub fn build(scenario: &Scenario, road: RoadChoice) -> Result<Setup, SimError> {
             };
             let ring = RigidRing::new(mf, &overrides)
                 .map_err(|e| scenario.invalid("tire", e.to_string()))?;
+            warnings.extend(ring.warnings().iter().map(|w| format!("tire: {w}")));
             let modal = if tire_section.modal_coordinates {
                 let config: RigConfig = scenario.required_table("rig")?;
                 // the rig's own errors name the rig, not the modal filter built on it

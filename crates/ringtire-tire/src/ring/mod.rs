@@ -41,6 +41,8 @@ pub struct RigidRing {
     vxlow: f64,
     inflation: f64,
     limits: SlipLimits,
+    /// What the derivation could not honour, one line each.
+    warnings: Vec<String>,
 }
 
 /// The file's validity ranges, applied to the lagged slips before the MF.
@@ -160,6 +162,55 @@ pub(crate) fn low_speed_blend(vx: f64, vxlow: f64) -> f64 {
     }
 }
 
+/// A line for each overall static stiffness of the .tir (or its override) that the ring
+/// does not reach: where the sidewall, belt and tread in series are already softer than
+/// it, the split leaves no compliance for the residual spring, which is then capped
+/// (`RingParams::derive`), and the ring is softer than the file says.
+fn unreached_stiffnesses(
+    params: &RingParams,
+    split: &SplitPoint,
+    overrides: &RingOverrides,
+) -> Vec<String> {
+    let targets = [
+        (
+            "longitudinal",
+            "LONGITUDINAL_STIFFNESS",
+            "N/m",
+            overrides.longitudinal_stiffness_npm.unwrap_or(split.cx),
+            "FREQ_LONG, FREQ_WINDUP",
+        ),
+        (
+            "lateral",
+            "LATERAL_STIFFNESS",
+            "N/m",
+            overrides.lateral_stiffness_npm.unwrap_or(split.cy),
+            "FREQ_LAT, FREQ_YAW",
+        ),
+        (
+            "yaw",
+            "YAW_STIFFNESS",
+            "N m/rad",
+            overrides.yaw_stiffness_nmprad.unwrap_or(split.cpsi),
+            "FREQ_YAW",
+        ),
+    ];
+    targets
+        .iter()
+        .zip(params.overall_stiffness(split))
+        .filter(|((.., target, _), got)| (got / target - 1.0).abs() > 1e-6)
+        .map(|(&(what, key, unit, target, freqs), got)| {
+            format!(
+                "the rigid ring's static {what} stiffness is about {got:.0} {unit}, {:+.1} % \
+                 from the {target:.0} {unit} of {key} at {:.0} N: the sidewall ({freqs} with \
+                 the belt's mass and inertias) and the tread in series are already softer, \
+                 so the residual spring is capped at max_residual_ratio times the sidewall's",
+                100.0 * (got / target - 1.0),
+                split.fz
+            )
+        })
+        .collect()
+}
+
 impl RigidRing {
     /// The rigid ring of `mf`'s property file, with `overrides` applied.
     pub fn new(mf: MagicFormula, overrides: &RingOverrides) -> Result<Self, TireError> {
@@ -247,6 +298,7 @@ impl RigidRing {
         };
         let vxlow = c.model.vxlow.max(1e-3);
         let limits = SlipLimits::of(&mf);
+        let warnings = unreached_stiffnesses(&params, &split, overrides);
         Ok(Self {
             mf,
             params,
@@ -256,7 +308,13 @@ impl RigidRing {
             vxlow,
             inflation,
             limits,
+            warnings,
         })
+    }
+
+    /// What the derivation could not honour (recorded with a run's results).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// Read the .tir at `tir` and the optional override TOML at `ring`.

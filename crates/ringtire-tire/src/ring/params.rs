@@ -448,6 +448,29 @@ impl RingParams {
     }
 }
 
+impl RingParams {
+    /// The overall static stiffnesses (Cx [N/m], Cy [N/m], Cψ [N m/rad]) of the ring
+    /// standing at `split`: for x the sidewall, the belt's wind-up (lever Re), the
+    /// residual spring and the tread's brush term σc/Kxκ in series; for y likewise with
+    /// the belt's camber (lever r_b) and σc/Kyα; for ψ the sidewall and the residual. The
+    /// forward model of the consistent split in [`RingParams::derive`].
+    pub fn overall_stiffness(&self, split: &SplitPoint) -> [f64; 3] {
+        let sigma_c = self.contact_relaxation_length.unwrap_or(split.a);
+        let rl_b = split.rl + split.fz / self.c_bz;
+        [
+            1.0 / (1.0 / self.c_bx
+                + split.re * split.re / self.c_btheta
+                + 1.0 / self.c_rx
+                + sigma_c / split.kxk),
+            1.0 / (1.0 / self.c_by
+                + rl_b * rl_b / self.c_bgamma
+                + 1.0 / self.c_ry
+                + sigma_c / split.kya),
+            1.0 / (1.0 / self.c_bpsi + 1.0 / self.c_rpsi),
+        ]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -505,11 +528,10 @@ mod tests {
     fn series_of_all_compliances_returns_the_overall_stiffness() {
         let s = tno_split();
         let p = RingParams::derive(&tno_inputs(), &s, &RingOverrides::default()).unwrap();
-        let cx = 1.0 / (1.0 / p.c_bx + s.re * s.re / p.c_btheta + 1.0 / p.c_rx + s.a / s.kxk);
-        let rl_b = s.rl + s.fz / p.c_bz;
-        let cy = 1.0 / (1.0 / p.c_by + rl_b * rl_b / p.c_bgamma + 1.0 / p.c_ry + s.a / s.kya);
+        let [cx, cy, cpsi] = p.overall_stiffness(&s);
         assert!((cx / s.cx - 1.0).abs() < 1e-9);
         assert!((cy / s.cy - 1.0).abs() < 1e-9);
+        assert!((cpsi / s.cpsi - 1.0).abs() < 1e-9);
     }
 
     #[test]

@@ -9,6 +9,9 @@ use crate::{CliResult, say};
 
 pub fn run(tir: &Path, fz_n: f64, speed_kmh: f64, ring: Option<&Path>, json: bool) -> CliResult {
     let tire = RigidRing::from_files(tir, ring)?;
+    for w in tire.warnings() {
+        eprintln!("ringtire: warning: {}: {w}", tir.display());
+    }
     let modes = rolling_modes(tire, fz_n, speed_kmh)?;
     if json {
         say(serde_json::to_string_pretty(&modes)?)?;
