@@ -333,6 +333,10 @@ fn carrier_in_body(steer: f64, camber: f64) -> Rot3 {
 /// rack travel, steer rates) of one chassis state.
 type SetUp = (Kinematics, ([f64; 4], [f64; 4], f64, [f64; 2]));
 
+/// Largest difference between a tire's static loaded radius and the vehicle file's
+/// wheel-centre height [m] before the vehicle warns that the tire is not its design wheel.
+const WHEEL_SIZE_TOLERANCE: f64 = 0.01;
+
 /// RK4 stage weights (Hairer, Nørsett & Wanner 1993, Table II.1.2).
 const RK4_WEIGHTS: [f64; 4] = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
 
@@ -619,6 +623,17 @@ impl<T: Tire> Vehicle<T> {
             }
             height[i] = plane.p_ER_E.z + h;
             self.state.spin[i] = omega;
+            let design = self.params.axle(i).wheel_centre_height;
+            if i % 2 == 0 && (h - design).abs() > WHEEL_SIZE_TOLERANCE {
+                let axle = if i < 2 { "front" } else { "rear" };
+                self.warnings.push(format!(
+                    "the tire's loaded radius at the {axle} static load is {h:.3} m, {:+.3} m \
+                     from {axle}.wheel_centre_height_m = {design:.3} m: the car stands that much \
+                     higher, with the vehicle file's heights and kinematics still those of its \
+                     design wheel (adjust them for this tire)",
+                    h - design
+                ));
+            }
         }
         let m = &self.params.mass;
         let (zf, zr) = (self.corners[0].design.z, self.corners[2].design.z);

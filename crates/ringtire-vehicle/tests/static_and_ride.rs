@@ -51,6 +51,30 @@ fn static_wheel_loads_sum_to_the_weight_and_split_by_the_cg() {
     }
 }
 
+/// A tire of another size than the vehicle file's design wheel is a warning naming the
+/// key: MFeval's MF 6.1 sample (R0 0.394 m) stands 8–9 cm higher than the file's 0.296 m
+/// wheel-centre height (the loaded radius of the TNO 205/60R15 it was made for), which
+/// gives none.
+#[test]
+fn a_tire_of_another_size_than_the_design_wheel_is_a_warning() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/tir/MagicFormula61_Paramerters.tir"
+    );
+    let mf61 = ringtire_tire::MfSteady::new(
+        ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).unwrap(),
+    );
+    let warned = |w: &[String]| {
+        w.iter()
+            .filter(|w| w.contains("wheel_centre_height_m"))
+            .count()
+    };
+    let other = vehicle_at(mf61, 0.0);
+    println!("{:?}", other.warnings());
+    assert_eq!(warned(&other.warnings()), 2, "front and rear");
+    assert_eq!(warned(&vehicle_at(mf_tire(), 0.0).warnings()), 0);
+}
+
 /// Undamped bounce and pitch frequencies of the 2-DOF sprung mass on the ride rates
 /// (wheel rate in series with the tire), and the quarter-car wheel-hop frequencies.
 fn analytic(v: &Vehicle<ringtire_tire::MfSteady>) -> ([f64; 2], [f64; 2]) {
