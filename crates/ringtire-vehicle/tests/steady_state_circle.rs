@@ -80,7 +80,9 @@ pub fn quadratic_slope_at_zero(x: &[f64], y: &[f64], lo: f64, hi: f64) -> f64 {
 /// Run the circle with `v` and check its understeer and roll gradients against linear
 /// theory within 10 % (issue 5), the path term L/R and the radius held, at steps of `h`
 /// [s]; returns the peak lateral acceleration [g].
-fn check_circle<T: Tire>(name: &str, v: Vehicle<T>, h: f64) -> f64 {
+/// Returns the largest lateral acceleration [g] and the understeer gradient's ratio to
+/// the linear theory's.
+fn check_circle<T: Tire>(name: &str, v: Vehicle<T>, h: f64) -> (f64, f64) {
     let lin = steady_state_gradients(&v, &flat());
     let run = run_circle(v, 140.0, h);
     // Remove the path term L/R: δ − L/R is what the gradient acts on.
@@ -111,14 +113,23 @@ fn check_circle<T: Tire>(name: &str, v: Vehicle<T>, h: f64) -> f64 {
         run.radius_error < 0.5,
         "radius held within 0.5 m up to 0.6 g"
     );
-    ay_max
+    (ay_max, k_sim / lin.understeer)
 }
 
+/// With the simple tire, whose lateral force is linear in load as well as in slip below
+/// its limit, load transfer leaves the axle forces unchanged at second order, so the
+/// linear theory is exact to first order and what separates it from the simulated slope
+/// is the K&C tables' curvature: within 1.5 % (measured +0.1 %; +3.0 % before the theory
+/// had the load transfer on the straight-running forces).
 #[test]
 fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() {
     let tire = SimpleTire::default();
     let mu = tire.mu;
-    let ay_max = check_circle("simple", vehicle_at(tire, 20.0 / 3.6), 0.002);
+    let (ay_max, understeer) = check_circle("simple", vehicle_at(tire, 20.0 / 3.6), 0.002);
+    assert!(
+        (understeer - 1.0).abs() < 0.015,
+        "simple tire: {understeer}"
+    );
     println!("max ay {ay_max:.3} g, mu {mu}");
     assert!(
         ay_max > 0.85 * mu && ay_max < 1.01 * mu,
@@ -193,7 +204,7 @@ fn other_cars_match_linear_theory_too() {
 fn mf_circle(h: f64) {
     let v = vehicle_at(mf_tire(), 20.0 / 3.6);
     let mu = lateral_mu(&v);
-    let ay_max = check_circle("MF", v, h);
+    let (ay_max, _) = check_circle("MF", v, h);
     println!("MF: mu_y {mu:.3}");
     assert!(
         ay_max > 0.85 * mu && ay_max < 1.01 * mu,
