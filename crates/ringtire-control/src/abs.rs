@@ -28,9 +28,9 @@
 //! (`wheel_speed = "sampled"`, an ideal sensor) or its mean over the ABS period since the
 //! last sample (`"period_mean"`: the rotation over the period divided by it, what a
 //! controller counting a tone wheel's teeth over its period measures; the belt's 35–90 Hz
-//! rotation modes, which a 200 Hz sample aliases, are averaged out). Below `min_speed` the ABS hands the
-//! driver's pressure through, so the car can stop and stand. Sampled with its own period
-//! and held in between, like the other controllers.
+//! rotation modes, which a 200 Hz sample aliases, are averaged out). Below `min_speed` the
+//! ABS hands the driver's pressure through, so the car can stop and stand. Sampled with its
+//! own period and held in between, like the other controllers.
 
 use serde::Deserialize;
 
