@@ -1,7 +1,7 @@
 //! Straight-line braking: the deceleration never exceeds the friction limit, a locked
 //! wheel stops and stays at rest with no chatter, the locked-wheel stopping distance
-//! matches v²/(2 μ g) within 3 % (μ: the tire's own sliding friction at the static
-//! loads, κ = −1), and the slip-threshold ABS keeps the wheels turning and stops between
+//! matches v²/(2 μ g) within 3 % (μ: the tire's own sliding friction, κ = −1, at the
+//! loads of the stop), and the slip-threshold ABS keeps the wheels turning and stops between
 //! the peak-friction bound and the locked-wheel distance.
 mod common;
 use common::*;
@@ -63,23 +63,50 @@ fn brake_to_rest<T: Tire>(mut v: Vehicle<T>, h: f64) -> Stop {
     panic!("did not stop");
 }
 
-/// Sliding friction Σ|Fx| / ΣFz of the four tires locked at their static state.
+/// Sliding friction −ΣFx/ΣFz of the four tires locked at the loads of a steady locked
+/// stop: the static loads with the longitudinal load transfer m·μ·g·h/l of its
+/// deceleration (front up, rear down; h the total CG height), iterated from the static
+/// loads. A load-sensitive tire's Fx = μ(Fz)·Fz is not linear in Fz and the front and rear
+/// loads differ, so the transfer changes the sum at first order.
 fn locked_mu<T: Tire>(v: &Vehicle<T>) -> f64 {
-    let (mut fx, mut fz) = (0.0, 0.0);
-    for input in v.tire_inputs(&flat()) {
-        let locked = TireInput {
+    let p = v.params();
+    let m = v.total_mass();
+    let l = p.mass.wheelbase;
+    let rim = v.tire().rim_share().mass;
+    let unsprung: f64 = (0..4)
+        .map(|i| (p.axle(i).unsprung_mass + rim) * p.axle(i).wheel_centre_height)
+        .sum();
+    let cg_height = (p.mass.mass * p.mass.cg_height + unsprung) / m;
+    let inputs = v.tire_inputs(&flat());
+    let locked_at = |i: usize, height: Option<f64>| {
+        let mut input = TireInput {
             omega_rim: 0.0,
-            ..input
+            ..inputs[i]
         };
-        let out = v
-            .tire()
-            .evaluate(&v.tire().initial_state(&locked), &locked)
+        if let Some(h) = height {
+            input.p_EC_E.z = h;
+        }
+        v.tire()
+            .evaluate(&v.tire().initial_state(&input), &input)
             .1
-            .contact;
-        fx += out.fx;
-        fz += out.fz;
+            .contact
+    };
+    let static_fz: [f64; 4] = std::array::from_fn(|i| locked_at(i, None).fz);
+    let mut mu = 0.0;
+    for _ in 0..4 {
+        let transfer = m * mu * GRAVITY * cg_height / l;
+        let (mut fx, mut fz) = (0.0, 0.0);
+        for (i, &fz_static) in static_fz.iter().enumerate() {
+            let load = fz_static + if i < 2 { 0.5 } else { -0.5 } * transfer;
+            let h = ringtire_tire::rest_height(|h| locked_at(i, Some(h)).fz, load, 1.5)
+                .expect("a height carries the load");
+            let c = locked_at(i, Some(h));
+            fx += c.fx;
+            fz += c.fz;
+        }
+        mu = -fx / fz;
     }
-    -fx / fz
+    mu
 }
 
 /// The step of `vehicle_mf_rtf` and `scenarios/steady_state_circle.toml` [s].
