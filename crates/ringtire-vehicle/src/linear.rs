@@ -5,7 +5,13 @@
 //! Roll: each axle's roll stiffness is the suspension (wheel rate k_w·t²/2 plus the
 //! anti-roll bar) in series with the tires (k_t·t²/2); the sprung mass rolls about the
 //! axis through the kinematic roll centres h_rc = (t/2)·∂y_cp/∂s (Gillespie 1992,
-//! ch. 7; `vehicle.md` §1.4–1.5): dφ/da_y = m_s h′ / (K_φf + K_φr − m_s g h′).
+//! ch. 7; `vehicle.md` §1.4–1.5): dφ/da_y = (m_s h′ + Σ m_u (h_w − h_rc)) /
+//! (K_φf + K_φr − m_s g h′). The second term of the roll moment is the unsprung masses':
+//! a wheel carrier's only freedom is its travel, so it hands its lateral inertia m_u·a_y
+//! to the body at the wheel centre h_w, above the roll centre (the classical formula,
+//! with the sprung mass alone, leaves it out; with it the circle's roll moves from
+//! 2–7 % above the theory to within ±3.3 %, and the probe of 1 kg unsprung masses moves
+//! the theory by 3.4 % where the simulation moves by 3.7 %).
 //!
 //! Understeer: single-track balance per axle with cornering stiffness, camber thrust
 //! and aligning stiffness of the tire, roll steer and roll camber from the K&C slopes,
@@ -19,7 +25,8 @@
 //! sensitivities ∂Fy/∂Fz, ∂Mz/∂Fz times the transfer (elastic through the roll stiffness,
 //! geometric through the roll centres and the unsprung masses) are in the balance. With
 //! the default car and the TNO tire they add 0.09 deg/g to K (2.85 → 2.93 deg/g) and
-//! bring the circle's simulated gradient within 3 % of K (6 % without them).
+//! bring the circle's simulated gradient from 6 % to 3 % of K (2 % with the unsprung
+//! masses' roll moment above).
 
 // The per-wheel loop indexes several per-wheel arrays at once.
 #![allow(clippy::needless_range_loop)]
@@ -135,7 +142,12 @@ pub fn steady_state_gradients<T: Tire>(
     let a_s = p.mass.cg_to_front_axle;
     let h_axis = rcf + (rcr - rcf) * a_s / l;
     let h_arm = p.mass.cg_height - h_axis;
-    let roll = ms * h_arm / (kf + kr - ms * GRAVITY * h_arm);
+    // The unsprung masses' lateral inertia, handed to the body at the wheel centres.
+    let unsprung_moment: f64 = [(0, rcf), (2, rcr)]
+        .iter()
+        .map(|&(i, rc)| 2.0 * vehicle.corner(i).mass * (p.axle(i).wheel_centre_height - rc))
+        .sum();
+    let roll = (ms * h_arm + unsprung_moment) / (kf + kr - ms * GRAVITY * h_arm);
     // Lateral load transfer per unit a_y at each axle (to the outer, right wheels for
     // a_y > 0): the elastic part K_φ·dφ/da_y, the sprung mass's share through the roll
     // centre and the unsprung masses at their wheel centres, over the track.

@@ -119,8 +119,8 @@ fn check_circle<T: Tire>(name: &str, v: Vehicle<T>, h: f64) -> (f64, f64) {
 /// With the simple tire, whose lateral force is linear in load as well as in slip below
 /// its limit, load transfer leaves the axle forces unchanged at second order, so the
 /// linear theory is exact to first order and what separates it from the simulated slope
-/// is the K&C tables' curvature: within 1.5 % (measured +0.1 %; +3.0 % before the theory
-/// had the load transfer on the straight-running forces).
+/// is the K&C tables' curvature: within 1.5 % (measured −1.0 %; +2.1 % without the
+/// theory's load transfer on the straight-running forces).
 #[test]
 fn understeer_and_roll_gradients_match_linear_theory_and_ay_saturates_near_mu() {
     let tire = SimpleTire::default();
@@ -178,9 +178,9 @@ fn mf_vehicle_circle_at_the_bench_step() {
 
 /// Other cars than the default one, on MF tires at the bench step: the centre of gravity
 /// 0.25 m further back or 0.15 m higher, and the roll stiffness moved to the rear (front
-/// anti-roll bar ×0.3, rear ×3). Measured: understeer within 3.1, 5.6 and 5.8 % of the
-/// linear theory (5.8, 9.3 and 9.9 % before its load-transfer term), roll within 3.1, 7.2
-/// and 3.0 %.
+/// anti-roll bar ×0.3, rear ×3). Measured: understeer +1.7, +4.4 and +4.4 % from the
+/// linear theory (5.8, 9.3 and 9.9 % before its load-transfer and unsprung roll terms),
+/// roll −2.0, +3.3 and −2.0 % (+3.1, +7.2 and +3.0 % before).
 #[test]
 fn other_cars_match_linear_theory_too() {
     let base = default_file().to_params().unwrap();
