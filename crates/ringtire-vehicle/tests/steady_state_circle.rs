@@ -201,6 +201,36 @@ fn other_cars_match_linear_theory_too() {
     }
 }
 
+/// The same circle on four rigid-ring tires (1 ms, the shipped maneuvers' step) against the
+/// steady-state MF vehicle (2 ms): the ring's steady state is the MF's (forces within
+/// 0.5 % on the rig, `ringtire-tire/tests/ring.rs`), so the gradients agree within 1 %
+/// (measured: understeer 3.013 against 3.015 deg/g, roll 5.983 against 5.986 deg/g).
+#[test]
+fn the_rigid_ring_vehicle_has_the_mf_vehicles_gradients() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/tir/TNO_car205_60R15.tir"
+    );
+    let mf = ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).unwrap();
+    let ring = ringtire_tire::RigidRing::new(mf, &ringtire_tire::RingOverrides::default()).unwrap();
+    let gradients = |run: CircleRun| {
+        let fit = |y: &[f64]| quadratic_slope_at_zero(&run.ay, y, 0.02 * GRAVITY, 0.3 * GRAVITY);
+        (fit(&run.steer), fit(&run.roll))
+    };
+    let (k_mf, roll_mf) = gradients(run_circle(vehicle_at(mf_tire(), 20.0 / 3.6), 140.0, 0.002));
+    let (k_ring, roll_ring) = gradients(run_circle(vehicle_at(ring, 20.0 / 3.6), 140.0, 0.001));
+    let per_g = GRAVITY.to_degrees();
+    println!(
+        "ring: understeer {:.3} deg/g (MF {:.3}), roll {:.3} deg/g (MF {:.3})",
+        k_ring * per_g,
+        k_mf * per_g,
+        roll_ring * per_g,
+        roll_mf * per_g
+    );
+    assert!((k_ring / k_mf - 1.0).abs() < 0.01, "understeer");
+    assert!((roll_ring / roll_mf - 1.0).abs() < 0.01, "roll");
+}
+
 fn mf_circle(h: f64) {
     let v = vehicle_at(mf_tire(), 20.0 / 3.6);
     let mu = lateral_mu(&v);
