@@ -169,14 +169,8 @@ fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_mf_tire() {
 /// against 46.50 m, +0.4 %, as the MF vehicle's +0.4 %).
 #[test]
 fn locked_wheel_stopping_distance_matches_v2_over_2_mu_g_with_the_rigid_ring() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../data/tir/TNO_car205_60R15.tir"
-    );
-    let mf = ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).unwrap();
-    let ring = ringtire_tire::RigidRing::new(mf, &ringtire_tire::RingOverrides::default()).unwrap();
     let mu = locked_mu(&vehicle_at(mf_tire(), 100.0 / 3.6));
-    brake_to_rest(vehicle_at(ring, 100.0 / 3.6), 0.001).check_distance("rigid ring", mu);
+    brake_to_rest(vehicle_at(ring_tire(), 100.0 / 3.6), 0.001).check_distance("rigid ring", mu);
 }
 
 fn mf_tire_stop(h: f64) {

@@ -6,26 +6,18 @@
 
 mod common;
 
-use common::{channel, default_file, flat};
+use common::{channel, default_file, flat, ring_tire, tir};
+use ringtire_tire::RigidRing;
 use ringtire_tire::envelope::{EnvelopeParams, RoadContact};
-use ringtire_tire::{RigidRing, RingOverrides};
 use ringtire_vehicle::bench::{RingRun, column_error};
 use ringtire_vehicle::{Controls, InitialConditions, Vehicle};
 
 /// The vehicle step for rigid-ring tires [s] (`docs/vehicle.md`, integration).
 const STEP_S: f64 = 2e-3;
 
-fn ring_tire() -> (RigidRing, EnvelopeParams) {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../data/tir/TNO_car205_60R15.tir"
-    );
-    let mf = ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).expect("TNO .tir");
-    let cams = EnvelopeParams::from_tir(mf.params()).expect("cams");
-    (
-        RigidRing::new(mf, &RingOverrides::default()).expect("ring"),
-        cams,
-    )
+/// The enveloping cams of the TNO .tir.
+fn cams() -> EnvelopeParams {
+    EnvelopeParams::from_tir(tir("TNO_car205_60R15").params()).expect("cams")
 }
 
 fn ring_vehicle(speed: f64) -> Vehicle<RigidRing> {
@@ -34,7 +26,7 @@ fn ring_vehicle(speed: f64) -> Vehicle<RigidRing> {
         speed,
         ..Default::default()
     };
-    Vehicle::new(params, ring_tire().0, init, &flat()).unwrap()
+    Vehicle::new(params, ring_tire(), init, &flat()).unwrap()
 }
 
 /// Channels `names` sampled at every step of a `duration` run at step `h` with the
@@ -154,7 +146,7 @@ fn a_braked_wheel_stops_and_stays_stopped() {
 #[test]
 fn a_rough_road_run_with_enveloping_stays_finite() {
     use ringtire_road::iso8608::Iso8608;
-    let (tire, cams) = ring_tire();
+    let (tire, cams) = (ring_tire(), cams());
     let params = default_file().to_params().unwrap();
     let init = InitialConditions {
         speed: 80.0 / 3.6,

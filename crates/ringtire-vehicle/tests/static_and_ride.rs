@@ -57,13 +57,7 @@ fn static_wheel_loads_sum_to_the_weight_and_split_by_the_cg() {
 /// gives none.
 #[test]
 fn a_tire_of_another_size_than_the_design_wheel_is_a_warning() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../data/tir/MagicFormula61_Paramerters.tir"
-    );
-    let mf61 = ringtire_tire::MfSteady::new(
-        ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).unwrap(),
-    );
+    let mf61 = ringtire_tire::MfSteady::new(tir("MagicFormula61_Paramerters"));
     let warned = |w: &[String]| {
         w.iter()
             .filter(|w| w.contains("wheel_centre_height_m"))

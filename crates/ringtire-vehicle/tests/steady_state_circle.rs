@@ -207,18 +207,16 @@ fn other_cars_match_linear_theory_too() {
 /// (measured: understeer 3.013 against 3.015 deg/g, roll 5.983 against 5.986 deg/g).
 #[test]
 fn the_rigid_ring_vehicle_has_the_mf_vehicles_gradients() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../data/tir/TNO_car205_60R15.tir"
-    );
-    let mf = ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).unwrap();
-    let ring = ringtire_tire::RigidRing::new(mf, &ringtire_tire::RingOverrides::default()).unwrap();
     let gradients = |run: CircleRun| {
         let fit = |y: &[f64]| quadratic_slope_at_zero(&run.ay, y, 0.02 * GRAVITY, 0.3 * GRAVITY);
         (fit(&run.steer), fit(&run.roll))
     };
     let (k_mf, roll_mf) = gradients(run_circle(vehicle_at(mf_tire(), 20.0 / 3.6), 140.0, 0.002));
-    let (k_ring, roll_ring) = gradients(run_circle(vehicle_at(ring, 20.0 / 3.6), 140.0, 0.001));
+    let (k_ring, roll_ring) = gradients(run_circle(
+        vehicle_at(ring_tire(), 20.0 / 3.6),
+        140.0,
+        0.001,
+    ));
     let per_g = GRAVITY.to_degrees();
     println!(
         "ring: understeer {:.3} deg/g (MF {:.3}), roll {:.3} deg/g (MF {:.3})",

@@ -138,13 +138,23 @@ pub fn channel<T: Tire>(v: &Vehicle<T>, name: &str) -> usize {
         .unwrap_or_else(|| panic!("no channel {name}"))
 }
 
+/// The property file `data/tir/<name>.tir`.
+pub fn tir(name: &str) -> ringtire_mf::MagicFormula {
+    let path = format!("{}/../../data/tir/{name}.tir", env!("CARGO_MANIFEST_DIR"));
+    ringtire_mf::MagicFormula::from_file(std::path::Path::new(&path))
+        .unwrap_or_else(|e| panic!("{name}.tir: {e}"))
+}
+
 /// The steady-state Magic Formula tire of the TNO 205/60R15 property file.
 pub fn mf_tire() -> ringtire_tire::MfSteady {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../data/tir/TNO_car205_60R15.tir"
-    );
-    ringtire_tire::MfSteady::new(
-        ringtire_mf::MagicFormula::from_file(std::path::Path::new(path)).expect("TNO .tir"),
+    ringtire_tire::MfSteady::new(tir("TNO_car205_60R15"))
+}
+
+/// The rigid-ring tire of the TNO 205/60R15 property file, without overrides.
+pub fn ring_tire() -> ringtire_tire::RigidRing {
+    ringtire_tire::RigidRing::new(
+        tir("TNO_car205_60R15"),
+        &ringtire_tire::RingOverrides::default(),
     )
+    .expect("ring parameters of the TNO .tir")
 }
