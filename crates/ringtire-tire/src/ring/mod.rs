@@ -171,34 +171,22 @@ fn unreached_stiffnesses(
     split: &SplitPoint,
     overrides: &RingOverrides,
 ) -> Vec<String> {
-    let targets = [
+    let names = [
         (
             "longitudinal",
             "LONGITUDINAL_STIFFNESS",
             "N/m",
-            overrides.longitudinal_stiffness_npm.unwrap_or(split.cx),
             "FREQ_LONG, FREQ_WINDUP",
         ),
-        (
-            "lateral",
-            "LATERAL_STIFFNESS",
-            "N/m",
-            overrides.lateral_stiffness_npm.unwrap_or(split.cy),
-            "FREQ_LAT, FREQ_YAW",
-        ),
-        (
-            "yaw",
-            "YAW_STIFFNESS",
-            "N m/rad",
-            overrides.yaw_stiffness_nmprad.unwrap_or(split.cpsi),
-            "FREQ_YAW",
-        ),
+        ("lateral", "LATERAL_STIFFNESS", "N/m", "FREQ_LAT, FREQ_YAW"),
+        ("yaw", "YAW_STIFFNESS", "N m/rad", "FREQ_YAW"),
     ];
-    targets
+    names
         .iter()
+        .zip(overrides.overall_stiffness(split))
         .zip(params.overall_stiffness(split))
-        .filter(|((.., target, _), got)| (got / target - 1.0).abs() > 1e-6)
-        .map(|(&(what, key, unit, target, freqs), got)| {
+        .filter(|((_, target), got)| (got / target - 1.0).abs() > 1e-6)
+        .map(|((&(what, key, unit, freqs), target), got)| {
             format!(
                 "the rigid ring's static {what} stiffness is about {got:.0} {unit}, {:+.1} % \
                  from the {target:.0} {unit} of {key} at {:.0} N: the sidewall ({freqs} with \

@@ -352,18 +352,10 @@ impl RingParams {
         // the wind-up compliance in series is re²/c_bθ.
         let cap = ov.max_residual_ratio.unwrap_or(10.0);
         positive("max_residual_ratio", cap)?;
-        let cx = positive(
-            "longitudinal_stiffness_npm",
-            ov.longitudinal_stiffness_npm.unwrap_or(split.cx),
-        )?;
-        let cy = positive(
-            "lateral_stiffness_npm",
-            ov.lateral_stiffness_npm.unwrap_or(split.cy),
-        )?;
-        let cpsi = positive(
-            "yaw_stiffness_nmprad",
-            ov.yaw_stiffness_nmprad.unwrap_or(split.cpsi),
-        )?;
+        let [cx, cy, cpsi] = ov.overall_stiffness(split);
+        let cx = positive("longitudinal_stiffness_npm", cx)?;
+        let cy = positive("lateral_stiffness_npm", cy)?;
+        let cpsi = positive("yaw_stiffness_nmprad", cpsi)?;
         let a = positive("contact half length a", split.a)?;
         let kxk = positive("slip stiffness Kxk", split.kxk)?;
         let kya = positive("cornering stiffness Kya", split.kya)?;
@@ -445,6 +437,18 @@ impl RingParams {
             positive("camber_relaxation_length_m", s)?;
         }
         Ok(p)
+    }
+}
+
+impl RingOverrides {
+    /// The overall static stiffnesses (Cx [N/m], Cy [N/m], Cψ [N m/rad]) the residual
+    /// springs are split for: the overrides where given, else the MF's at `split`.
+    pub fn overall_stiffness(&self, split: &SplitPoint) -> [f64; 3] {
+        [
+            self.longitudinal_stiffness_npm.unwrap_or(split.cx),
+            self.lateral_stiffness_npm.unwrap_or(split.cy),
+            self.yaw_stiffness_nmprad.unwrap_or(split.cpsi),
+        ]
     }
 }
 
