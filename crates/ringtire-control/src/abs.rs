@@ -221,8 +221,12 @@ impl SlipThresholdAbs {
     }
 
     /// Add the rotation since the last update to each wheel's, and return the spins the
-    /// controller sees if a sample is due now (`WheelSpeedSignal`).
+    /// controller sees if a sample is due now (`WheelSpeedSignal`). The sampled signal
+    /// needs no rotation.
     fn wheel_speed(&mut self, m: &Measurements) -> [f64; 4] {
+        if self.config.wheel_speed == WheelSpeedSignal::Sampled {
+            return m.wheel_spin;
+        }
         if let Some((t, spin)) = self.last_update
             && m.time > t
         {
@@ -234,9 +238,10 @@ impl SlipThresholdAbs {
         }
         self.last_update = Some((m.time, m.wheel_spin));
         let (angle, elapsed) = self.rotation;
-        match self.config.wheel_speed {
-            WheelSpeedSignal::PeriodMean if elapsed > 0.0 => angle.map(|a| a / elapsed),
-            _ => m.wheel_spin,
+        if elapsed > 0.0 {
+            angle.map(|a| a / elapsed)
+        } else {
+            m.wheel_spin
         }
     }
 
