@@ -629,8 +629,8 @@ impl<T: Tire> Vehicle<T> {
                 self.warnings.push(format!(
                     "the tire's loaded radius at the {axle} static load is {h:.3} m, {:+.3} m \
                      from {axle}.wheel_centre_height_m = {design:.3} m: the car stands that much \
-                     higher, with the vehicle file's heights and kinematics still those of its \
-                     design wheel (adjust them for this tire)",
+                     off its design height, with the vehicle file's heights and kinematics still \
+                     those of its design wheel (adjust them for this tire)",
                     h - design
                 ));
             }
