@@ -16,7 +16,7 @@ pub mod units;
 pub use channel::Channel;
 pub use events::EventLog;
 pub use ode::{AdaptiveError, DormandPrince45, OdeState, Rk4, System};
-pub use stopwatch::Stopwatch;
+pub use stopwatch::fastest_rate;
 
 /// 3-vector of `f64` (positions, velocities, forces).
 pub type Vec3 = nalgebra::Vector3<f64>;

@@ -5,7 +5,7 @@
 //! depends on the previous output (as in the rigid ring's RK4 stages).
 use std::hint::black_box;
 
-use ringtire_core::Stopwatch;
+use ringtire_core::fastest_rate;
 use ringtire_mf::{MagicFormula, MfInput};
 
 fn main() {
@@ -25,16 +25,15 @@ fn main() {
             let tyre = MagicFormula::from_file(path.as_ref()).unwrap();
             // µs per call; `carry` is 0, but each input waits for the previous output.
             let chained = |f: &dyn Fn(&MfInput) -> f64| {
-                let clock = Stopwatch::start();
-                let (mut n, mut carry) = (0u64, 0.0);
-                while clock.wall() < 1.5 {
+                let mut carry = 0.0;
+                let calls_per_s = fastest_rate(1.5, || {
                     for i in 0..1000 {
                         let x = input(i);
                         carry = f(&x.with_slip(x.kappa + carry, x.alpha + carry)) * 0.0;
                     }
-                    n += 1000;
-                }
-                1e6 * clock.spent() / n as f64
+                    1000.0
+                });
+                1e6 / calls_per_s
             };
             let forces = chained(&|x| {
                 let f = tyre.forces(x);

@@ -2,7 +2,7 @@
 
 use std::hint::black_box;
 
-use ringtire_core::Stopwatch;
+use ringtire_core::fastest_rate;
 
 use crate::{MagicFormula, MfInput};
 
@@ -11,8 +11,7 @@ const BENCH_TIR: &str = include_str!("../../../data/tir/MagicFormula62_Paramerte
 
 /// Full combined-slip evaluations (Fx, Fy, Mz, Mx, My with their combined-slip weights)
 /// per second on one core, over a sweep of load, slip, slip angle and camber, measured for
-/// about 1.5 s. The rate is per second of CPU time of the measuring thread where the OS
-/// reports it (so other processes sharing the core do not lower it), else per wall second.
+/// about 1.5 s: the rate of the fastest sweep ([`fastest_rate`]).
 pub fn mf_evals_per_s() -> f64 {
     let tyre = MagicFormula::from_tir_str(BENCH_TIR, "MagicFormula62_Paramerters.tir")
         .expect("embedded file parses");
@@ -24,16 +23,14 @@ pub fn mf_evals_per_s() -> f64 {
                 .with_camber(-0.06 + 0.12 * f(29))
         })
         .collect();
-    let clock = Stopwatch::start();
-    let mut n = 0u64;
     let mut sink = 0.0;
-    while clock.wall() < 1.5 {
+    let rate = fastest_rate(1.5, || {
         for input in &inputs {
             let f = tyre.forces(black_box(input));
             sink += f.fx + f.fy + f.mz + f.mx + f.my;
         }
-        n += inputs.len() as u64;
-    }
+        inputs.len() as f64
+    });
     black_box(sink);
-    n as f64 / clock.spent()
+    rate
 }

@@ -1,57 +1,35 @@
-//! Speed of `Road::height` for each kind of road (single-threaded wall-clock timing;
-//! called by `ringtire bench` and the `road_costs` example, never by tests).
+//! Speed of `Road::height` for each kind of road (single-threaded wall-clock timing, the
+//! fastest of repeated sweeps: `ringtire_core::fastest_rate`; called by `ringtire bench`
+//! and the `road_costs` example, never by tests).
 
 use std::hint::black_box;
 use std::path::Path;
-use std::time::Instant;
 
-use ringtire_core::Stopwatch;
+use ringtire_core::fastest_rate;
 
 use crate::crg::parse;
 use crate::iso8608::Iso8608;
 use crate::obstacle::{Edge, Lateral, Obstacle, Section};
 use crate::{AnyRoad, CrgRoad, Flat, Layers, Road};
 
-/// A cost measured both as wall-clock and as thread CPU time [ns per call].
-#[derive(Debug, Clone, Copy)]
-pub struct Cost {
-    /// Wall-clock time per call [ns].
-    pub wall_ns: f64,
-    /// Thread CPU time per call [ns] (equal to `wall_ns` where unavailable).
-    pub cpu_ns: f64,
-}
-
-fn timed(f: impl FnOnce() -> f64) -> Cost {
-    let clock = Stopwatch::start();
-    let wall_ns = f();
-    let (wall, spent) = (clock.wall(), clock.spent());
-    let cpu_ns = if wall > 0.0 {
-        wall_ns * spent / wall
-    } else {
-        wall_ns
-    };
-    Cost { wall_ns, cpu_ns }
-}
-
-/// Mean cost of one `height` call [ns] over a wheel-like sweep of points, measured for
-/// about `seconds`.
+/// Cost of one `height` call [ns] over a wheel-like sweep of points, in the fastest of the
+/// sweeps repeated for about `seconds`.
 pub fn height_ns<R: Road + ?Sized>(road: &R, x0: f64, seconds: f64) -> f64 {
     // 10 000 points: a 0.2 m × 0.2 m patch moving 5 mm per batch (as the cams sample it)
     let patch: Vec<(f64, f64)> = (0..10_000)
         .map(|i| (0.002 * (i % 100) as f64, 0.002 * (i / 100) as f64 - 0.1))
         .collect();
-    let start = Instant::now();
-    let (mut calls, mut sum, mut step) = (0u64, 0.0, 0usize);
-    while start.elapsed().as_secs_f64() < seconds {
+    let (mut sum, mut step) = (0.0, 0usize);
+    let calls_per_s = fastest_rate(seconds, || {
         let dx = x0 + 0.005 * (step % 1000) as f64;
         for &(x, y) in &patch {
             sum += road.height(black_box(x + dx), black_box(y));
         }
-        calls += patch.len() as u64;
         step += 1;
-    }
+        patch.len() as f64
+    });
     black_box(sum);
-    start.elapsed().as_secs_f64() * 1e9 / calls as f64
+    1e9 / calls_per_s
 }
 
 /// A curved 10 m × 3.4 m LRFI surface on a 1 cm × 1 cm grid (1001 × 341, the size of the
@@ -82,31 +60,33 @@ pub fn synthetic_crg() -> CrgRoad {
     crate::crg::from_raw(raw)
 }
 
-/// Mean cost per point of `heights` batches of 100 points along a wheel-like path [ns].
+/// Cost per point of `heights` batches of 100 points along a wheel-like path [ns], in the
+/// fastest of the runs of 100 batches repeated for about `seconds`.
 pub fn batch_ns<R: Road + ?Sized>(road: &R, x0: f64, seconds: f64) -> f64 {
     let patch: Vec<(f64, f64)> = (0..100)
         .map(|i| (0.002 * (i % 10) as f64, 0.002 * (i / 10) as f64))
         .collect();
     let mut pts = patch.clone();
     let mut z = vec![0.0; patch.len()];
-    let start = Instant::now();
-    let (mut calls, mut sum, mut step) = (0u64, 0.0, 0usize);
-    while start.elapsed().as_secs_f64() < seconds {
-        let dx = x0 + 0.005 * (step % 1000) as f64;
-        for (p, q) in pts.iter_mut().zip(&patch) {
-            *p = (q.0 + dx, q.1);
+    let (mut sum, mut step) = (0.0, 0usize);
+    let calls_per_s = fastest_rate(seconds, || {
+        for _ in 0..100 {
+            let dx = x0 + 0.005 * (step % 1000) as f64;
+            for (p, q) in pts.iter_mut().zip(&patch) {
+                *p = (q.0 + dx, q.1);
+            }
+            road.heights(black_box(&pts), &mut z);
+            sum += z[0];
+            step += 1;
         }
-        road.heights(black_box(&pts), &mut z);
-        sum += z[0];
-        calls += patch.len() as u64;
-        step += 1;
-    }
+        100.0 * patch.len() as f64
+    });
     black_box(sum);
-    start.elapsed().as_secs_f64() * 1e9 / calls as f64
+    1e9 / calls_per_s
 }
 
 /// Cost of one height call for each kind, measured for about `seconds` each.
-pub fn height_costs(seconds: f64) -> Vec<(&'static str, Cost)> {
+pub fn height_costs(seconds: f64) -> Vec<(&'static str, f64)> {
     let cleat = Obstacle::new(
         Section::Bump { length: 0.02 },
         0.01,
@@ -128,31 +108,19 @@ pub fn height_costs(seconds: f64) -> Vec<(&'static str, Cost)> {
     let mut crg_straight = crg_curved.clone();
     crg_straight.straighten_for_bench();
     vec![
-        ("flat", timed(|| height_ns(&Flat::default(), 0.0, seconds))),
-        (
-            "cleat_oblique_rounded",
-            timed(|| height_ns(&cleat, 0.0, seconds)),
-        ),
-        ("iso8608", timed(|| height_ns(&iso, 1.0, seconds))),
+        ("flat", height_ns(&Flat::default(), 0.0, seconds)),
+        ("cleat_oblique_rounded", height_ns(&cleat, 0.0, seconds)),
+        ("iso8608", height_ns(&iso, 1.0, seconds)),
         (
             "layers_iso8608_plus_cleat",
-            timed(|| height_ns(&layers, 1.0, seconds)),
+            height_ns(&layers, 1.0, seconds),
         ),
-        (
-            "crg_straight_1cm",
-            timed(|| height_ns(&crg_straight, 3.0, seconds)),
-        ),
-        (
-            "crg_curved_1cm",
-            timed(|| height_ns(&crg_curved, 3.0, seconds)),
-        ),
-        (
-            "crg_curved_1cm_batch",
-            timed(|| batch_ns(&crg_curved, 3.0, seconds)),
-        ),
+        ("crg_straight_1cm", height_ns(&crg_straight, 3.0, seconds)),
+        ("crg_curved_1cm", height_ns(&crg_curved, 3.0, seconds)),
+        ("crg_curved_1cm_batch", batch_ns(&crg_curved, 3.0, seconds)),
         (
             "any_road_crg_curved",
-            timed(|| height_ns(&AnyRoad::Crg(Box::new(crg_curved)), 3.0, seconds)),
+            height_ns(&AnyRoad::Crg(Box::new(crg_curved)), 3.0, seconds),
         ),
     ]
 }

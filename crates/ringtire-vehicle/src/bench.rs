@@ -2,7 +2,6 @@
 
 use crate::{InitialConditions, Maneuver, ManeuverConfig, Vehicle, VehicleFile, VehicleParams};
 use ringtire_control::SingleTrack;
-use ringtire_core::Stopwatch;
 use ringtire_mf::MagicFormula;
 use ringtire_tire::{EffectivePlane, MfSteady};
 
@@ -38,15 +37,10 @@ fn default_setup() -> (VehicleParams, MagicFormula, InitialConditions) {
     (params, mf, init)
 }
 
-/// Simulated time per CPU s of the measuring thread (else per wall s) of repeated `run`s
-/// (each returns the simulated time [s]) for about 1.5 s.
-fn real_time_factor(mut run: impl FnMut() -> f64) -> f64 {
-    let clock = Stopwatch::start();
-    let mut simulated = 0.0;
-    while clock.wall() < 1.5 {
-        simulated += run();
-    }
-    simulated / clock.spent()
+/// Simulated time per wall-clock second of the fastest of `run`s (each returns the
+/// simulated time [s]) repeated for about 1.5 s ([`ringtire_core::fastest_rate`]).
+fn real_time_factor(run: impl FnMut() -> f64) -> f64 {
+    ringtire_core::fastest_rate(1.5, run)
 }
 
 /// The `vehicle_mf_rtf` run: the default vehicle on four steady-state MF tires (TNO
@@ -218,8 +212,8 @@ impl Default for MfRun {
     }
 }
 
-/// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of
-/// [`MfRun`], one core, repeated for about 1.5 s.
+/// Real-time factor of [`MfRun`] (10 s runs repeated for about 1.5 s, the fastest), one
+/// core.
 pub fn vehicle_mf_rtf() -> f64 {
     let bench = MfRun::new();
     real_time_factor(|| bench.run(|_| ()))
@@ -325,8 +319,8 @@ impl Default for RingRun {
     }
 }
 
-/// Real-time factor of [`RingRun`] (1 s runs repeated for about 1.5 s); simulated s per
-/// CPU s of the measuring thread (else per wall s).
+/// Real-time factor of [`RingRun`] (1 s runs repeated for about 1.5 s, the fastest), one
+/// core.
 pub fn vehicle_ring_rtf() -> f64 {
     let bench = RingRun::new();
     real_time_factor(|| bench.run(|_| ()))

@@ -5,7 +5,7 @@
 use super::{EnvelopeParams, RoadContact};
 use crate::rig::{Rig, RigConfig, Schedule, bench_mf};
 use crate::{EffectivePlane, RigidRing, RingOverrides};
-use ringtire_core::Stopwatch;
+use ringtire_core::fastest_rate;
 use ringtire_road::obstacle::{Edge, Lateral, Obstacle, Section};
 
 /// Integration step [s], as in `scenarios/oblique_cleat_39kph.toml`: with the road
@@ -31,7 +31,7 @@ pub fn seed_oblique_cleat() -> Obstacle {
     )
 }
 
-/// Real-time factor (simulated s per CPU s of the measuring thread, else per wall s) of
+/// Real-time factor (simulated s per wall-clock s, the fastest run: [`fastest_rate`]) of
 /// the rig with the rigid-ring TNO 205/60R15 over the oblique cleat with 10 × 10 cams,
 /// step [`STEP_S`], axle held at the height of 4000 N hub load, repeated for about 1.5 s.
 pub fn rig_oblique_cleat_rtf() -> f64 {
@@ -55,9 +55,7 @@ pub fn rig_oblique_cleat_rtf() -> f64 {
     };
     let steps = (RUN_S / STEP_S) as usize;
 
-    let clock = Stopwatch::start();
-    let mut simulated = 0.0;
-    while clock.wall() < 1.5 {
+    fastest_rate(1.5, || {
         let mut rig =
             Rig::new(tire.clone(), fixed.clone(), EffectivePlane::level(0.0)).expect("rig");
         let mut contact =
@@ -65,7 +63,6 @@ pub fn rig_oblique_cleat_rtf() -> f64 {
         for _ in 0..steps {
             rig.step_on(&mut contact, &road, STEP_S);
         }
-        simulated += rig.time();
-    }
-    simulated / clock.spent()
+        rig.time()
+    })
 }
