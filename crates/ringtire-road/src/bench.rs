@@ -57,7 +57,7 @@ pub fn synthetic_crg() -> CrgRoad {
     }
     let raw =
         parse::parse(text.as_bytes(), Path::new("synthetic.crg")).expect("valid synthetic CRG");
-    crate::crg::from_raw(raw)
+    crate::crg::from_raw(raw).expect("finite synthetic CRG")
 }
 
 /// Cost per point of `heights` batches of 100 points along a wheel-like path [ns], in the

@@ -90,9 +90,19 @@ pub struct CrgRoad {
     friction: f64,
 }
 
-/// Prepares parsed CRG data (modifiers, or the library defaults, included).
-pub fn from_raw(raw: parse::RawCrg) -> CrgRoad {
+/// Prepares parsed CRG data (modifiers, or the library defaults, included); an error when
+/// the prepared reference line is not finite.
+pub fn from_raw(raw: parse::RawCrg) -> Result<CrgRoad, String> {
     prepare::build(raw)
+}
+
+/// An error of the file as a whole.
+fn whole_file(path: &Path, message: String) -> RoadError {
+    RoadError::Data {
+        path: path.to_path_buf(),
+        line: 0,
+        message,
+    }
 }
 
 impl CrgRoad {
@@ -100,20 +110,18 @@ impl CrgRoad {
     /// has no `$ROAD_CRG_MODS` section) as `pycrg.RoadSurface.open(path)` does.
     pub fn from_file(path: &Path) -> Result<Self, RoadError> {
         let raw = parse::read(path)?;
-        Ok(prepare::build(raw))
+        prepare::build(raw).map_err(|message| whole_file(path, message))
     }
 
     /// Reads a CRG file; `modifiers` replaces the file's (use `Modifiers::default()` to get
     /// the data exactly as stored).
     pub fn from_file_with(path: &Path, modifiers: Modifiers) -> Result<Self, RoadError> {
-        modifiers.check().map_err(|message| RoadError::Data {
-            path: path.to_path_buf(),
-            line: 0,
-            message,
-        })?;
+        modifiers
+            .check()
+            .map_err(|message| whole_file(path, message))?;
         let mut raw = parse::read(path)?;
         raw.modifiers = modifiers;
-        Ok(prepare::build(raw))
+        prepare::build(raw).map_err(|message| whole_file(path, message))
     }
 
     /// Makes the reference line straight (heading 0 along +x), for speed comparisons.

@@ -871,6 +871,25 @@ fn finish(mut h: Header, mut cols: Vec<Vec<f64>>) -> Result<RawCrg, String> {
     if let Some(i) = h.bank_index {
         h.raw.bank = Some(std::mem::take(&mut cols[i]));
     }
+    // The reference line is integrated along u from these channels, so one unreadable
+    // value (NaN) would spoil every point beyond it; only the height grid may have holes.
+    // The first cross section's heading and slope are placeholders (the OpenCRG writer
+    // puts NaN there): the line starts from the header's values.
+    let channels = [
+        ("reference line heading (phi)", &h.raw.phi, 1),
+        ("reference line slope", &h.raw.slope, 1),
+        ("reference line banking", &h.raw.bank, 0),
+    ];
+    for (name, values, first) in channels {
+        let mut values = values.iter().flatten().enumerate().skip(first);
+        if let Some((k, _)) = values.find(|(_, v)| !v.is_finite()) {
+            return Err(format!(
+                "{name} is not a number in cross section {} of {n} (only the long \
+                 sections may have missing values)",
+                k + 1
+            ));
+        }
+    }
     if !(h.raw.du > 0.0 && h.raw.du.is_finite()) {
         return Err("REFERENCE_LINE_INCREMENT must be > 0".into());
     }
@@ -901,6 +920,21 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(err.contains("needs 1001"), "{err}");
+    }
+
+    #[test]
+    fn an_unreadable_reference_line_value_is_an_error() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/crg/handmade_arc.crg");
+        let text = std::fs::read_to_string(&path).expect("the sample is in data/crg");
+        assert!(parse(text.as_bytes(), &path).is_ok());
+        // the heading (first column) of the fourth cross section made unreadable
+        let bad = text.replacen(" 0.2500000 ", " 0.25x0000 ", 1);
+        assert_ne!(bad, text);
+        let err = parse(bad.as_bytes(), &path).unwrap_err().to_string();
+        assert!(
+            err.contains("reference line heading (phi) is not a number in cross section 4 of 23"),
+            "{err}"
+        );
     }
 
     #[test]

@@ -8,8 +8,10 @@ use super::{CrgRoad, Options};
 const CRG_EPS: f64 = 1.0e-6; // dCrgEps
 const PARALLEL_LIMIT: f64 = 1.0e-6; // dCrgParallelLimit
 
-/// Prepares a road: load-time preparation, then the modifiers, then the transformation.
-pub(super) fn build(mut raw: RawCrg) -> CrgRoad {
+/// Prepares a road: load-time preparation, then the modifiers, then the transformation;
+/// an error when the reference line comes out beyond the range of numbers (a header value
+/// or modifier near ±1.8e308), where the (x, y) → (u, v) search would find no segment.
+pub(super) fn build(mut raw: RawCrg) -> Result<CrgRoad, String> {
     let m = raw.modifiers;
     let nu = raw.z[0].len();
     let mut u_last = raw.u_first + raw.du * (nu - 1) as f64;
@@ -116,7 +118,20 @@ pub(super) fn build(mut raw: RawCrg) -> CrgRoad {
     road.closed = closed_track(&road);
     road.straight = straightness(&road);
     road.coarse = super::coarse::CoarseIndex::new(&road.x, &road.y);
-    road
+    let line = road
+        .x
+        .iter()
+        .chain(&road.y)
+        .chain(road.ref_z.iter().flatten());
+    let ends = [road.u_first, road.u_last, road.x_first, road.y_first];
+    if !line.chain(&ends).all(|v| v.is_finite()) {
+        return Err(
+            "the reference line is not finite after the header's values and the \
+                    modifiers (REFERENCE_LINE_*, REFPOINT_*, REFLINE_OFFSET_*, SCALE_*)"
+                .into(),
+        );
+    }
+    Ok(road)
 }
 
 /// The v core area's bounds and the v increment as the C library keeps them: the header's
@@ -467,5 +482,32 @@ impl CrgRoad {
     /// The options, for the evaluation functions.
     pub(super) fn opts(&self) -> &Options {
         &self.options
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    #[test]
+    fn a_reference_line_beyond_the_range_of_numbers_is_an_error() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/crg/handmade_curved.crg");
+        let text = std::fs::read_to_string(&path).expect("the sample is in data/crg");
+        let raw = |text: &str| super::super::parse::parse(text.as_bytes(), &path).unwrap();
+        assert!(build(raw(&text)).is_ok());
+        // 1e308 m between cross sections (and no end u to check it against): the end u
+        // and the integrated x overflow to infinity (with them, the (x, y) → (u, v) search
+        // of a fuzzed file once never ended)
+        let huge = text
+            .replacen("REFERENCE_LINE_END_U     = 22.0\n", "", 1)
+            .replacen(
+                "REFERENCE_LINE_INCREMENT = 1.0",
+                "REFERENCE_LINE_INCREMENT = 1e308",
+                1,
+            );
+        assert_ne!(huge, text);
+        let err = build(raw(&huge)).unwrap_err();
+        assert!(err.contains("the reference line is not finite"), "{err}");
     }
 }

@@ -3,7 +3,8 @@
 //! `--crg FILE`: an OpenCRG surface, evaluated as the official library does with its
 //! defaults; the points are searched in order with one history, like one OpenCRG contact
 //! point. Output `x_m,y_m,z_m,u_m,v_m`; where the library gives no height (border mode 0,
-//! NaN cells kept) the z field is left empty and a warning counts them.
+//! NaN cells kept) the z field is left empty and a warning counts them (as any u or v
+//! that is not a number).
 //! `--road FILE.toml`: any road description. Output `x_m,y_m,z_m`.
 
 use std::path::Path;
@@ -13,6 +14,15 @@ use ringtire_road::table::{format_number, read_points, write_atomic};
 use ringtire_road::{CrgRoad, Road, RoadConfig};
 
 use crate::CliResult;
+
+/// The number, or an empty field where it is not finite (no NaN in an output file).
+fn finite_or_empty(x: f64) -> String {
+    if x.is_finite() {
+        format_number(x)
+    } else {
+        String::new()
+    }
+}
 
 pub fn run(crg: Option<&Path>, road: Option<&Path>, input: &Path, output: &Path) -> CliResult {
     let points = read_points(input)?;
@@ -26,18 +36,15 @@ pub fn run(crg: Option<&Path>, road: Option<&Path>, input: &Path, output: &Path)
                 .map(|&(x, y)| {
                     let (u, v) = surface.xy_to_uv_tracked(x, y, &mut history);
                     let z = surface.uv_to_z(u, v);
-                    let z_field = if z.is_finite() {
-                        format_number(z)
-                    } else {
+                    if !z.is_finite() {
                         missing += 1;
-                        String::new()
-                    };
+                    }
                     vec![
                         format_number(x),
                         format_number(y),
-                        z_field,
-                        format_number(u),
-                        format_number(v),
+                        finite_or_empty(z),
+                        finite_or_empty(u),
+                        finite_or_empty(v),
                     ]
                 })
                 .collect();
