@@ -6,6 +6,8 @@ use std::path::Path;
 
 use serde_json::{Value, json};
 
+use ringtire_core::Channel;
+
 use crate::analysis::{self, Spectrum, metrics};
 use crate::error::SimError;
 use crate::experiment::Experiment;
@@ -63,6 +65,7 @@ fn run_one(
         .counts()
         .map_err(|e| scenario.invalid(&format!("scenario.{}", e.key), e.message))?;
     let mut setup = build(road)?;
+    check_channel_names(scenario, &setup.experiment.channels())?;
     let output = runner::run(
         setup.experiment.as_mut(),
         steps,
@@ -75,6 +78,65 @@ fn run_one(
         setup_loops: setup.loops,
         metrics: setup.metrics,
     })
+}
+
+/// Every channel the scenario names (`[analysis] psd_channels` and `delta_channels`,
+/// `[output] time_channels` and `loops`) is one the run will record, checked before it runs:
+/// a recorded channel, or `delta.<name>` of a delta channel when the smooth baseline is on.
+fn check_channel_names(scenario: &Scenario, channels: &[Channel]) -> Result<(), SimError> {
+    let recorded = |n: &str| channels.iter().any(|c| c.name == n);
+    let listing = || {
+        let names: Vec<&str> = channels.iter().map(|c| c.name.as_str()).collect();
+        names.join(", ")
+    };
+    let (analysis, output) = (&scenario.analysis, &scenario.output);
+    let baseline = analysis.baseline == Some(Baseline::Smooth);
+    let deltas = analysis.delta_channels.as_deref();
+    let known = |n: &str| {
+        recorded(n)
+            || n.strip_prefix("delta.").is_some_and(|base| {
+                baseline && recorded(base) && deltas.is_none_or(|d| d.iter().any(|x| x == base))
+            })
+    };
+    let unknown = |key: &str, n: &str| {
+        let hint = if n.starts_with("delta.") && !baseline {
+            " (a `delta.` channel needs [analysis] baseline = \"smooth\")"
+        } else {
+            ""
+        };
+        scenario.invalid(
+            key,
+            format!(
+                "`{n}` is not a recorded channel{hint} (recorded: {})",
+                listing()
+            ),
+        )
+    };
+    for n in deltas.unwrap_or_default() {
+        if !recorded(n) {
+            return Err(unknown("analysis.delta_channels", n));
+        }
+    }
+    let named = [
+        (
+            "analysis.psd_channels",
+            analysis.psd_channels.iter().collect::<Vec<_>>(),
+        ),
+        (
+            "output.time_channels",
+            output.time_channels.iter().flatten().collect(),
+        ),
+        (
+            "output.loops",
+            output.loops.iter().flatten().flatten().collect(),
+        ),
+    ];
+    for (key, names) in named {
+        if let Some(n) = names.into_iter().find(|n| !known(n)) {
+            return Err(unknown(key, n));
+        }
+    }
+    Ok(())
 }
 
 /// Run `scenario` with experiments from `build` and write its results to `out`.

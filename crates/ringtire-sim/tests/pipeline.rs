@@ -230,9 +230,56 @@ psd_channels = ["fz"]
     let err =
         pipeline::execute(&s, &mut builder(MODES.to_vec(), V0), &dir.join("out")).unwrap_err();
     assert!(
-        err.to_string()
-            .contains("`fz` is not a recorded channel (recorded: x, v, x1, x2)"),
+        err.to_string().contains(
+            "o.toml: key `analysis.psd_channels`: `fz` is not a recorded channel (recorded: x, v, x1, x2)"
+        ),
         "{err}"
     );
     assert_eq!(std::fs::read_dir(dir).unwrap().count(), 0);
+}
+
+#[test]
+fn every_named_channel_is_checked_before_the_run() {
+    let tmp = scratch("names");
+    let dir = tmp.path();
+    let head = r#"
+[scenario]
+name = "o"
+kind = "rig"
+duration_s = 1.0
+step_s = 0.001
+output_rate_hz = 1000.0
+"#;
+    let cases = [
+        (
+            "[analysis]\npsd_channels = [\"delta.x\"]",
+            "key `analysis.psd_channels`: `delta.x` is not a recorded channel (a `delta.` \
+             channel needs [analysis] baseline = \"smooth\")",
+        ),
+        (
+            "[analysis]\nbaseline = \"smooth\"\ndelta_channels = [\"x\", \"y\"]",
+            "key `analysis.delta_channels`: `y` is not a recorded channel",
+        ),
+        (
+            "[analysis]\nbaseline = \"smooth\"\ndelta_channels = [\"x\"]\npsd_channels = [\"delta.v\"]",
+            "key `analysis.psd_channels`: `delta.v` is not a recorded channel",
+        ),
+        (
+            "[output]\ntime_channels = [\"x\", \"w\"]",
+            "key `output.time_channels`: `w` is not a recorded channel",
+        ),
+        (
+            "[output]\nloops = [[\"x\", \"v\"], [\"x\", \"q\"]]",
+            "key `output.loops`: `q` is not a recorded channel",
+        ),
+    ];
+    for (table, expected) in cases {
+        let s = Scenario::parse(&format!("{head}{table}\n"), &dir.join("o.toml")).unwrap();
+        // a builder whose experiment would fail at its first step: the check comes first
+        let err = pipeline::execute(&s, &mut builder(MODES.to_vec(), f64::NAN), &dir.join("out"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(expected), "{table}: {err}");
+        assert_eq!(std::fs::read_dir(dir).unwrap().count(), 0);
+    }
 }
