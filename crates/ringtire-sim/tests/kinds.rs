@@ -195,6 +195,23 @@ fn modal_coordinates_need_the_rigid_ring() {
 }
 
 #[test]
+fn a_diverging_rig_run_is_an_error_that_names_the_step() {
+    // 10 ms is five times the flat rig's recommended 1.9 ms: the belt and slip states
+    // outrun RK4 within a few steps (until session 10 the rig reset itself to rest and
+    // the run ended "ok" with a warning)
+    let text = rig_scenario("").replace(
+        "step_s = 0.0002\noutput_rate_hz = 1000.0",
+        "step_s = 0.01\noutput_rate_hz = 100.0",
+    );
+    let tmp = scratch("diverge");
+    let msg = error_of(tmp.path(), "rig.toml", &text);
+    assert!(
+        msg.contains("the integration diverged; a step shorter than 0.01 s helps"),
+        "{msg}"
+    );
+}
+
+#[test]
 fn an_unknown_rig_key_names_the_file_line_and_key() {
     let tmp = scratch("rigkey");
     let msg = error_of(tmp.path(), "rig.toml", &rig_scenario("speed_kph = 3.0"));

@@ -61,8 +61,16 @@ impl<T: Tire> Experiment for RigExperiment<T> {
     }
 
     fn step(&mut self, h: f64) -> Result<(), ModelError> {
-        self.rig.step_on(&mut self.contact, &self.road, h);
-        Ok(())
+        if self.rig.step_on(&mut self.contact, &self.road, h) {
+            Ok(())
+        } else {
+            Err(format!(
+                "the rig state became non-finite: the integration diverged; a step shorter \
+                 than {h} s helps where the tire's fast states outrun it (docs/rigid-ring.md \
+                 §5)"
+            )
+            .into())
+        }
     }
 
     fn sample(&mut self, out: &mut [f64]) {

@@ -330,8 +330,14 @@ impl<T: Tire> Rig<T> {
     /// times at which RK4 evaluates the tyre) with the contact patch of the last tyre
     /// evaluation, and interpolated in between. The end plane is the next step's start
     /// plane. A held plane (one update per step) lags the road by half a step and makes
-    /// the road input first-order in h (`docs/enveloping.md`).
-    pub fn step_on<R: Road + ?Sized>(&mut self, contact: &mut RoadContact, road: &R, h: f64) {
+    /// the road input first-order in h (`docs/enveloping.md`). False when the state became
+    /// non-finite (the integration diverged) and was reset to rest, with a warning.
+    pub fn step_on<R: Road + ?Sized>(
+        &mut self,
+        contact: &mut RoadContact,
+        road: &R,
+        h: f64,
+    ) -> bool {
         let t0 = self.time;
         let (a, b) = self.patch.get();
         let poses = [
@@ -344,9 +350,11 @@ impl<T: Tire> Rig<T> {
         let start = self.carried_plane.take();
         self.plane = PlanePath::staged(contact, road, t0, h, &poses, a, b, start);
         let end = *self.plane.end();
-        if self.advance(h) {
+        let finite = self.advance(h);
+        if finite {
             self.carried_plane = Some(end);
         }
+        finite
     }
 
     /// The wheel's pose `tau` [s] after the current time, predicted from the schedules
