@@ -52,10 +52,14 @@ enum Command {
         #[arg(long)]
         tir: PathBuf,
         /// Vertical load [N].
-        #[arg(long = "fz-n", default_value_t = 4000.0)]
+        #[arg(long = "fz-n", default_value_t = 4000.0, allow_negative_numbers = true)]
         fz_n: f64,
         /// Rolling speed [km/h].
-        #[arg(long = "speed-kmh", default_value_t = 39.0)]
+        #[arg(
+            long = "speed-kmh",
+            default_value_t = 39.0,
+            allow_negative_numbers = true
+        )]
         speed_kmh: f64,
         /// Optional TOML file overriding rigid-ring parameters.
         #[arg(long)]

@@ -1,0 +1,44 @@
+//! `ringtire modes` with a negative number: the load is refused with the tool's own
+//! message, and a negative speed (rolling backwards) is a speed like any other, not an
+//! unknown option `-3`.
+
+use std::process::Command;
+
+fn modes(fz_n: &str, speed_kmh: &str) -> std::process::Output {
+    let tir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/tir/TNO_car205_60R15.tir"
+    );
+    Command::new(env!("CARGO_BIN_EXE_ringtire"))
+        .args([
+            "modes",
+            "--tir",
+            tir,
+            "--fz-n",
+            fz_n,
+            "--speed-kmh",
+            speed_kmh,
+        ])
+        .output()
+        .expect("ringtire runs")
+}
+
+#[test]
+fn a_negative_load_is_refused_by_name() {
+    let out = modes("-10", "39");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("fz_n: load must be positive, got -10"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_negative_speed_rolls_backwards() {
+    let out = modes("4000", "-39");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("in_phase_rotation"), "{stdout}");
+}
