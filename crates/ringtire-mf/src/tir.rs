@@ -1,6 +1,6 @@
 //! Lexical reading of the TeimOrbit / TYDEX property syntax (`ecosystem.md` §1.2):
 //! `[SECTION]` lines, `KEY = value` lines, quoted strings, Fortran numbers, `$` and `!`
-//! comments, CRLF or LF endings, and table sections whose rows are plain numbers
+//! comments, LF, CRLF or CR endings, and table sections whose rows are plain numbers
 //! (`[SHAPE]`, `[DEFLECTION_LOAD_CURVE]`, `[BOTTOMING_CURVE]`) under a `{col col}` header.
 //! Meaning (units, defaults, scoping) is applied in [`crate::params`].
 
@@ -84,7 +84,9 @@ pub fn parse(text: &str, origin: &str) -> Result<Document, TirError> {
     let mut doc = Document::default();
     let mut section = String::new();
     let mut table: Option<usize> = None;
-    for (index, raw) in text.split('\n').enumerate() {
+    // LF or CRLF; a file with no LF at all ends its lines with CR alone (classic Mac OS)
+    let separator = if text.contains('\n') { '\n' } else { '\r' };
+    for (index, raw) in text.split(separator).enumerate() {
         let line_no = index + 1;
         let line = raw.strip_suffix('\r').unwrap_or(raw);
         let trimmed = line.trim();

@@ -287,6 +287,32 @@ fn unknown_misplaced_and_duplicate_keys_are_warnings() {
 }
 
 #[test]
+fn lines_may_end_with_lf_crlf_or_cr_alone() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/tir/TNO_car205_60R15.tir");
+    let lf = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("\r\n", "\n");
+    let input = MfInput::new(4000.0, 16.7)
+        .with_slip(0.05, 0.02)
+        .with_camber(0.01);
+    let reference = MagicFormula::from_tir_str(&lf, "lf.tir").unwrap();
+    for (ending, name) in [("\r\n", "crlf.tir"), ("\r", "cr.tir")] {
+        let t = MagicFormula::from_tir_str(&lf.replace('\n', ending), name).unwrap();
+        assert_eq!(t.params(), reference.params(), "{name}");
+        assert_eq!(t.forces(&input), reference.forces(&input), "{name}");
+    }
+    // an error in a CR-only file names its line like any other
+    let bad = lf
+        .replacen("FNOMIN", "FNOMIN = = 4000\nX", 1)
+        .replace('\n', "\r");
+    let e = MagicFormula::from_tir_str(&bad, "cr.tir")
+        .unwrap_err()
+        .to_string();
+    let line = lf.lines().position(|l| l.starts_with("FNOMIN")).unwrap() + 1;
+    assert!(e.contains(&format!("cr.tir:{line}:")), "{e}");
+}
+
+#[test]
 fn numbers_strings_and_comments_in_all_spellings() {
     let text = "\u{feff}$ header\n! bang comment\n[MODEL]\n  FITTYP                   = 62                $v\nTYRESIDE ='RIGHT'\n\
                 PROPERTY_FILE_FORMAT= \"USER\" ! x\n[VERTICAL]\nFNOMIN\t=\t4.5D+03\nVERTICAL_STIFFNESS = .2e6\nQ_V1 = -.5E-3\nQ_FZ2 = 1.\n";
