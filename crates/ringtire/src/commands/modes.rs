@@ -2,13 +2,20 @@
 
 use std::path::Path;
 
-use ringtire_tire::RigidRing;
 use ringtire_tire::modes::rolling_modes;
+use ringtire_tire::{RigidRing, TireError};
 
 use crate::{CliResult, say};
 
 pub fn run(tir: &Path, fz_n: f64, speed_kmh: f64, ring: Option<&Path>, json: bool) -> CliResult {
-    let tire = RigidRing::from_files(tir, ring)?;
+    // a derived parameter out of range names the files it came from
+    let tire = RigidRing::from_files(tir, ring).map_err(|e| match e {
+        TireError::RingParam(p) => {
+            let overrides = ring.map_or(String::new(), |r| format!(" with {}", r.display()));
+            format!("{}{overrides}: {p}", tir.display()).into()
+        }
+        e => Box::<dyn std::error::Error>::from(e),
+    })?;
     for w in tire.warnings() {
         eprintln!("ringtire: warning: {}: {w}", tir.display());
     }
