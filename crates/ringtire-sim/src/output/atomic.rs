@@ -41,7 +41,8 @@ impl Staging {
         if temp.exists() {
             std::fs::remove_dir_all(&temp).map_err(|e| SimError::io(&temp, e))?;
         }
-        std::fs::create_dir(&temp).map_err(|e| SimError::io(&temp, e))?;
+        // named by the folder asked for (the hidden sibling is ours, not the user's)
+        std::fs::create_dir(&temp).map_err(|e| SimError::io(target, e))?;
         Ok(Self {
             target: target.to_path_buf(),
             temp,
@@ -146,5 +147,15 @@ mod tests {
         assert!(msg.contains("is not a folder"), "{msg}");
         assert_eq!(std::fs::read_to_string(&target).unwrap(), "a file");
         assert_eq!(std::fs::read_dir(root).unwrap().count(), 1);
+    }
+
+    /// /proc takes no new folders, not even from root.
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn a_folder_that_cannot_be_made_is_named_as_asked() {
+        let msg = Staging::new(Path::new("/proc/ringtire-results"))
+            .unwrap_err()
+            .to_string();
+        assert!(msg.starts_with("/proc/ringtire-results: "), "{msg}");
     }
 }
