@@ -213,32 +213,6 @@ fn the_pipeline_writes_every_output_with_the_analytic_peaks() {
 }
 
 #[test]
-fn an_unknown_psd_channel_is_a_clear_error() {
-    let tmp = scratch("badchannel");
-    let dir = tmp.path();
-    let text = r#"
-[scenario]
-name = "o"
-kind = "rig"
-duration_s = 1.0
-step_s = 0.001
-output_rate_hz = 1000.0
-[analysis]
-psd_channels = ["fz"]
-"#;
-    let s = Scenario::parse(text, &dir.join("o.toml")).unwrap();
-    let err =
-        pipeline::execute(&s, &mut builder(MODES.to_vec(), V0), &dir.join("out")).unwrap_err();
-    assert!(
-        err.to_string().contains(
-            "o.toml: key `analysis.psd_channels`: `fz` is not a recorded channel (recorded: x, v, x1, x2)"
-        ),
-        "{err}"
-    );
-    assert_eq!(std::fs::read_dir(dir).unwrap().count(), 0);
-}
-
-#[test]
 fn every_named_channel_is_checked_before_the_run() {
     let tmp = scratch("names");
     let dir = tmp.path();
@@ -251,6 +225,11 @@ step_s = 0.001
 output_rate_hz = 1000.0
 "#;
     let cases = [
+        (
+            "[analysis]\npsd_channels = [\"fz\"]",
+            "o.toml: key `analysis.psd_channels`: `fz` is not a recorded channel (recorded: x, \
+             v, x1, x2)",
+        ),
         (
             "[analysis]\npsd_channels = [\"delta.x\"]",
             "key `analysis.psd_channels`: `delta.x` is not a recorded channel (a `delta.` \
