@@ -10,13 +10,13 @@ pub mod atomic_file;
 pub mod channel;
 pub mod events;
 pub mod ode;
-pub mod stopwatch;
+pub mod timing;
 pub mod units;
 
 pub use channel::Channel;
 pub use events::EventLog;
 pub use ode::{AdaptiveError, DormandPrince45, OdeState, Rk4, System};
-pub use stopwatch::fastest_rate;
+pub use timing::fastest_rate;
 
 /// 3-vector of `f64` (positions, velocities, forces).
 pub type Vec3 = nalgebra::Vector3<f64>;
