@@ -117,24 +117,16 @@ fn check_channel_names(scenario: &Scenario, channels: &[Channel]) -> Result<(), 
             return Err(unknown("analysis.delta_channels", n));
         }
     }
-    let named = [
-        (
-            "analysis.psd_channels",
-            analysis.psd_channels.iter().collect::<Vec<_>>(),
-        ),
-        (
-            "output.time_channels",
-            output.time_channels.iter().flatten().collect(),
-        ),
-        (
-            "output.loops",
-            output.loops.iter().flatten().flatten().collect(),
-        ),
-    ];
-    for (key, names) in named {
-        if let Some(n) = names.into_iter().find(|n| !known(n)) {
-            return Err(unknown(key, n));
-        }
+    let psd = analysis
+        .psd_channels
+        .iter()
+        .map(|n| ("analysis.psd_channels", n));
+    let time = output.time_channels.iter().flatten();
+    let time = time.map(|n| ("output.time_channels", n));
+    let loops = output.loops.iter().flatten().flatten();
+    let loops = loops.map(|n| ("output.loops", n));
+    if let Some((key, n)) = psd.chain(time).chain(loops).find(|(_, n)| !known(n)) {
+        return Err(unknown(key, n));
     }
     Ok(())
 }
